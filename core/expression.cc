@@ -29,7 +29,14 @@ double evaluate(const NumExpr& expr, const EvalContext& ctx) {
       case Op::MUL: { double b = pop(); stack[top - 1] *= b; break; }
       case Op::DIV: { double b = pop(); stack[top - 1] /= b; break; }
       case Op::NEG: stack[top - 1] = -stack[top - 1]; break;
-      case Op::POW: { double b = pop(); stack[top - 1] = std::pow(stack[top - 1], b); break; }
+      case Op::POW: {
+        // x^2 is common (the rover's power squared) and pow is slow; both
+        // are correctly rounded, so x * x gives the same bits.
+        double b = pop();
+        double& a = stack[top - 1];
+        a = b == 2.0 ? a * a : std::pow(a, b);
+        break;
+      }
       case Op::SQRT: stack[top - 1] = std::sqrt(stack[top - 1]); break;
       case Op::EXP: stack[top - 1] = std::exp(stack[top - 1]); break;
       case Op::LOG: stack[top - 1] = std::log(stack[top - 1]); break;
