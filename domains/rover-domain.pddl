@@ -34,8 +34,12 @@
   ; rover never reverses (halt and arrest stop it at v = 0; -0.01 leaves room
   ; for the located crossing), commands keep a within a-max, and braking from
   ; at most v-max builds up at most sqrt(2 jerk v-max) ~ 5.5 cm/s^2.
+  ; Braking starts at s = d-max with a = 0 and stops after sqrt(2 v / jerk)
+  ; s, covering (2/3) v^1.5 sqrt(2 / jerk) <= 24.4 cm from v <= v-max, so
+  ; s never exceeds d-max by more than that (0.667 rounds 2/3 up).
   (:constraint kinematics :parameters ()
-    :condition (and (>= (v) -0.01) (<= (a) (a-max)) (>= (a) -6)))
+    :condition (and (>= (v) -0.01) (<= (a) (a-max)) (>= (a) -6)
+                    (<= (s) (+ (d-max) (* 0.667 (* (^ (v-max) 1.5) (^ (/ 2 (jerk)) 0.5)))))))
 
   ; ---------------------------------------------------------------- actions
   (:action start-engine

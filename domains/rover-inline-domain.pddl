@@ -28,8 +28,11 @@
   ; rover never reverses (halt and arrest stop it at v = 0; -0.01 leaves room
   ; for the located crossing), commands keep a within a-max, and braking from
   ; at most v-max builds up at most sqrt(2 jerk v-max) ~ 5.5 cm/s^2.
+  ; s never exceeds d-max by more than the braking distance from v-max
+  ; (see rover-domain.pddl).
   (:constraint kinematics :parameters ()
-    :condition (and (>= (v) -0.01) (<= (a) (a-max)) (>= (a) -6)))
+    :condition (and (>= (v) -0.01) (<= (a) (a-max)) (>= (a) -6)
+                    (<= (s) (+ (d-max) (* 0.667 (* (^ (v-max) 1.5) (^ (/ 2 (jerk)) 0.5)))))))
 
   ; ---------------------------------------------------------------- actions
   (:action start-engine

@@ -9,6 +9,10 @@ add_library(pddl_planner
   mutex_groups.cc
   time_relaxation.cc
   progress_bound.cc
+  affine.cc
+  task_bounds.cc
+  safe_levels.cc
+  dwell_landmark.cc
   plan_writer.cc
   plan_report.cc
   run.cc

@@ -11,6 +11,14 @@ std::unique_ptr<Heuristic> make_heuristic(const std::string& name, const core::T
   if (name == "goal-count") return std::make_unique<GoalCountHeuristic>(task);
   if (name == "trr") return std::make_unique<TimeRelaxationHeuristic>(task, options);
   if (name == "progress") return std::make_unique<TimeRelaxationHeuristic>(task, options, false);
+  if (name == "auto") {
+    // The layers cost more than they add where the progress bound applies
+    // (the rover: 3x the time for 2% fewer states); elsewhere they are the
+    // only informed part.
+    auto progress = std::make_unique<TimeRelaxationHeuristic>(task, options, false);
+    if (progress->has_progress_bound()) return progress;
+    return std::make_unique<TimeRelaxationHeuristic>(task, options);
+  }
   return nullptr;
 }
 

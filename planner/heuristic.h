@@ -44,6 +44,7 @@ struct HeuristicOptions {
 
 // Names: "blind", "trr" (time-relaxed reachability plus the progress bound,
 // admissible), "progress" (the progress bound alone: cheaper, admissible),
+// "auto" ("progress" where the progress bound applies, else "trr"),
 // "goal-count" (inadmissible, for the satisficing mode). nullptr for an
 // unknown name.
 std::unique_ptr<Heuristic> make_heuristic(const std::string& name, const core::Task& task,

@@ -21,7 +21,7 @@ int main(int argc, char** argv) {
   app.add_flag("--strict", opt.strict, "tolerated untidy input becomes an error");
   app.add_option("--delta", opt.search.dt, "planning time step dt in seconds")->check(CLI::PositiveNumber);
   app.add_option("--horizon", opt.search.horizon, "no plan may go past this time (s)")->check(CLI::PositiveNumber);
-  app.add_option("--heuristic", opt.heuristic, "blind | trr (admissible) | goal-count (satisficing)");
+  app.add_option("--heuristic", opt.heuristic, "auto (default) | blind | trr | progress (admissible) | goal-count (satisficing)");
   app.add_flag("--satisficing", opt.satisficing, "greedy best-first search: fast, not optimal");
   app.add_option("--precision", opt.search.precision,
                  "merge states whose fluents agree on this grid (approximate; 0 = exact)")->check(CLI::NonNegativeNumber);

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "core/expression.h"
+#include "planner/affine.h"
 #include "planner/variable_roles.h"
 
 namespace pddl::planner {
@@ -18,64 +19,16 @@ using core::Op;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr int kPieces = 32;
 
-bool reads_only(const core::NumExpr& e, std::int32_t x) {
-  for (const core::Instr& in : e.code) {
-    if (in.op == Op::VAR && in.index != x) return false;
-    if (in.op == Op::TIME || in.op == Op::DURATION || in.op == Op::EXTERNAL) return false;
-  }
-  return true;
-}
-
-// f(x) = lhs - rhs when it is affine in x alone: f(x) = k x + c.
-bool affine(const core::Comparison& cmp, std::int32_t x, std::size_t nvars, double& k, double& c) {
-  if (!reads_only(cmp.lhs, x) || !reads_only(cmp.rhs, x)) return false;
-  std::vector<double> vals(nvars, 0.0);
-  auto f = [&](double v) {
-    vals[static_cast<std::size_t>(x)] = v;
-    core::EvalContext ctx{vals, 0.0, 0.0, nullptr};
-    return core::evaluate(cmp.lhs, ctx) - core::evaluate(cmp.rhs, ctx);
-  };
-  double f0 = f(0.0), f1 = f(1.0), f2 = f(2.0);
-  k = f1 - f0;
-  c = f0;
-  if (!std::isfinite(k) || !std::isfinite(c) || k == 0.0) return false;
-  return std::fabs(f2 - (c + 2 * k)) <= 1e-9 * (1 + std::fabs(f2));
-}
-
-// The comparisons of a condition's top-level conjunction.
-std::vector<const core::Comparison*> comparisons(const Condition& c) {
-  std::vector<const core::Comparison*> out;
-  if (c.kind == Condition::Kind::COMPARE) out.push_back(&c.comparison);
-  if (c.kind == Condition::Kind::AND) {
-    for (const Condition& k : c.kids) {
-      if (k.kind == Condition::Kind::COMPARE) out.push_back(&k.comparison);
-    }
-  }
-  return out;
-}
-
-// x op' root, with op' the operator solved for x (k > 0 keeps it).
-struct Bound {
-  bool lower;  // x >= root (true) or x <= root (false)
-  double root;
-};
-
-std::optional<Bound> solve(const core::Comparison& cmp, double k, double c) {
-  double root = -c / k;
-  bool ge = cmp.op == core::CmpOp::GE || cmp.op == core::CmpOp::GT;
-  bool le = cmp.op == core::CmpOp::LE || cmp.op == core::CmpOp::LT;
-  if (!ge && !le) return std::nullopt;
-  bool lower = ge == (k > 0);
-  return Bound{lower, root};
-}
+constexpr double kSlice = 0.25;      // seconds per time slice
+constexpr std::size_t kMaxSlices = 4096;
 
 }  // namespace
 
 ProgressBound::ProgressBound(const core::Task& task, core::NumVarId accumulator,
                              const AtomGroup* modes, const std::vector<Interval>& constraint_box,
-                             const std::vector<double>& clock_rate)
+                             const std::vector<double>& clock_rate, double horizon)
     : task_(task), accumulator_(accumulator), modes_(modes), constraint_box_(constraint_box),
-      clock_rate_(clock_rate) {
+      clock_rate_(clock_rate), horizon_(horizon) {
   const std::size_t n = task.numvar_names.size();
   // Fluents only processes change.
   const std::vector<bool> discrete = discretely_changed(task);
@@ -109,10 +62,8 @@ ProgressBound::ProgressBound(const core::Task& task, core::NumVarId accumulator,
     for (std::size_t g = 0; g < goal_atoms_.size(); ++g) {
       for (std::size_t k = 0; k < achievers_[g].size(); ++k) {
         std::size_t a = achievers_[g][k];
-        for (const core::Comparison* cmp : comparisons(task.actions[a].precondition)) {
-          double slope = 0, c = 0;
-          if (!affine(*cmp, static_cast<std::int32_t>(xi), n, slope, c)) continue;
-          if (auto b = solve(*cmp, slope, c)) {
+        for (const core::Comparison* cmp : top_level_comparisons(task.actions[a].precondition)) {
+          if (auto b = bound_on(*cmp, static_cast<std::int32_t>(xi), n)) {
             cand.needs.push_back({g, b->lower, b->root});
             cand.achiever_of.push_back(k);
           }
@@ -143,27 +94,42 @@ ProgressBound::ProgressBound(const core::Task& task, core::NumVarId accumulator,
       double worst = -kInf;
       for (std::size_t a : achievers_[g]) {
         double best = kInf;
-        for (const core::Comparison* cmp : comparisons(task.actions[a].precondition)) {
-          double slope = 0, c = 0;
-          if (!affine(*cmp, static_cast<std::int32_t>(xi), n, slope, c)) continue;
-          if (auto b = solve(*cmp, slope, c); b && !b->lower) best = std::min(best, b->root);
+        for (const core::Comparison* cmp : top_level_comparisons(task.actions[a].precondition)) {
+          auto b = bound_on(*cmp, static_cast<std::int32_t>(xi), n);
+          if (b && !b->lower) best = std::min(best, b->root);
         }
         worst = std::max(worst, best);
       }
       clock_bound_[g][xi] = worst;
     }
   }
+
+  // Dwell landmarks per achiever (needs an exactly-one mode group).
+  dwell_.resize(candidates_.size());
+  for (std::size_t ci = 0; ci < candidates_.size(); ++ci) {
+    dwell_[ci].resize(goal_atoms_.size());
+    for (std::size_t g = 0; g < goal_atoms_.size(); ++g) {
+      dwell_[ci][g].resize(achievers_[g].size());
+      if (!modes_) continue;
+      for (std::size_t k = 0; k < achievers_[g].size(); ++k) {
+        dwell_[ci][g][k] = find_dwell_landmark(task, candidates_[ci].x, achievers_[g][k], *modes_, constraint_box_);
+      }
+    }
+  }
 }
 
-double ProgressBound::kappa(const Candidate& c, std::size_t goal, const core::State& s) {
-  const std::size_t n = s.values.size();
+ProgressBound::Slice ProgressBound::slice(const Candidate& c, std::size_t goal, double t0, double t1) {
+  const std::size_t n = task_.numvar_names.size();
+  Slice out;
+  out.t0 = t0;
+  out.t1 = t1;
   box_ = constraint_box_;
   for (std::size_t y = 0; y < n; ++y) {
     double r = clock_rate_[y];
     if (std::isnan(r)) continue;
-    double now = s.values[y];
-    box_[y] = r > 0 ? Interval{now, clock_bound_[goal][y]} : Interval{-kInf, now};
-    if (box_[y].empty()) return kInf;  // past the achievers' deadline: no plan
+    double a = clock_origin_[y] + r * t0, b = clock_origin_[y] + r * t1;
+    box_[y] = {std::min(a, b), std::max(a, b)};
+    if (r > 0) box_[y].hi = std::min(box_[y].hi, clock_bound_[goal][y]);
   }
   IntervalContext ctx{box_, Interval::everything(), Interval::everything(), &task_.externals};
   auto rate_of = [&](const core::Process& p, core::NumVarId var) {
@@ -237,16 +203,18 @@ double ProgressBound::kappa(const Candidate& c, std::size_t goal, const core::St
   }
   const Interval whole = split >= 0 ? box_[static_cast<std::size_t>(split)] : Interval{};
   const int pieces = split >= 0 ? kPieces : 1;
-  double best = kInf;
   std::vector<core::AtomId> members;
   if (modes_) members = *modes_;
   else members.push_back(core::AtomId());  // one pseudo-mode: nothing known
+  out.kappa = kInf;
+  out.mode_rate.assign(members.size(), kInf);
   for (int k = 0; k < pieces; ++k) {
     if (split >= 0) {
       double w = (whole.hi - whole.lo) / pieces;
       box_[static_cast<std::size_t>(split)] = {whole.lo + k * w, k + 1 == pieces ? whole.hi : whole.lo + (k + 1) * w};
     }
-    for (core::AtomId m : members) {
+    for (std::size_t mi = 0; mi < members.size(); ++mi) {
+      const core::AtomId m = members[mi];
       double r_lo = 0.0, rho_hi = 0.0;
       for (const core::Process& p : task_.processes) {
         bool sure = must(p.precondition, m, must);
@@ -263,42 +231,138 @@ double ProgressBound::kappa(const Candidate& c, std::size_t goal, const core::St
           if (r.var == c.x) rho_hi += std::max(0.0, v.hi);
         }
       }
+      if (std::isnan(r_lo)) r_lo = 0.0;
+      out.mode_rate[mi] = std::min(out.mode_rate[mi], std::max(0.0, r_lo));
       if (!(rho_hi > 0.0)) continue;  // no progress in this piece and mode
+      out.rho = std::max(out.rho, rho_hi);
       double ratio = r_lo > 0.0 ? r_lo / rho_hi : 0.0;
       if (std::isnan(ratio)) ratio = 0.0;
-      best = std::min(best, ratio);
+      out.kappa = std::min(out.kappa, ratio);
     }
   }
-  return best;
+  return out;
+}
+
+// Slices of absolute time from 0 to the achievers' deadline (or the
+// horizon), each with its bounds, then made non-decreasing by suffix minima.
+const ProgressBound::Profile& ProgressBound::profile(const Candidate& c, std::size_t goal) {
+  auto key = std::pair{static_cast<std::size_t>(&c - candidates_.data()), goal};
+  auto it = profiles_.find(key);
+  if (it != profiles_.end()) return it->second;
+  double deadline = horizon_;
+  for (std::size_t y = 0; y < clock_rate_.size(); ++y) {
+    double r = clock_rate_[y];
+    if (std::isnan(r) || r <= 0 || !std::isfinite(clock_bound_[goal][y])) continue;
+    deadline = std::min(deadline, (clock_bound_[goal][y] - clock_origin_[y]) / r);
+  }
+  Profile p;
+  if (deadline > 0) {
+    const double width = std::max(kSlice, deadline / static_cast<double>(kMaxSlices));
+    for (double t0 = 0.0; t0 < deadline; t0 += width) {
+      p.slices.push_back(slice(c, goal, t0, std::min(deadline, t0 + width)));
+    }
+  }
+  for (std::size_t k = p.slices.size(); k-- > 0;) {
+    Slice& s = p.slices[k];
+    if (s.kappa < kInf) p.rho_max = std::max(p.rho_max, s.rho);
+    if (k + 1 < p.slices.size()) {
+      const Slice& next = p.slices[k + 1];
+      s.kappa = std::min(s.kappa, next.kappa);
+      for (std::size_t m = 0; m < s.mode_rate.size(); ++m) s.mode_rate[m] = std::min(s.mode_rate[m], next.mode_rate[m]);
+    }
+  }
+  return profiles_.emplace(key, std::move(p)).first->second;
+}
+
+// The linear program of the header comment: `progress` units of x and
+// `dwell` time units in mode `dwell_mode` (an index into the mode group),
+// from time `now` on.
+double ProgressBound::cheapest(const Profile& p, double now, double progress, double dwell,
+                               std::size_t dwell_mode) {
+  const bool timed = p.rho_max > 0 && std::isfinite(p.rho_max);
+  const double progress_time = timed ? progress / p.rho_max : 0.0;
+  double need = progress_time + dwell;  // seconds of the prefix still to fill
+  double base = 0.0;                    // cost if every prefix second were dwell
+  lp_.clear();
+  const Slice* first = nullptr;
+  for (const Slice& s : p.slices) {
+    if (s.t1 <= now) continue;
+    if (!first) first = &s;
+    if (need <= 0.0) break;
+    double seconds = std::min(need, s.t1 - std::max(now, s.t0));
+    if (seconds <= 0.0) continue;
+    double beta = dwell > 0.0 ? s.mode_rate[dwell_mode] : 0.0;
+    double alpha = s.kappa * p.rho_max;
+    base += beta * seconds;
+    lp_.emplace_back(alpha - beta, seconds);
+    need -= seconds;
+  }
+  if (!first) return kInf;              // past the deadline
+  if (need > 1e-9) return kInf;         // not enough time left before it
+  if (!timed) {
+    // Progress takes no time in the relaxation: all of it at the cheapest
+    // rate (the first slice's, by the suffix minima), dwell in the prefix.
+    double total = (progress > 0.0 ? first->kappa * progress : 0.0) + base;
+    return std::isfinite(total) ? total : kInf;
+  }
+  // Give progress the seconds where it costs least relative to dwelling.
+  bool sorted = std::is_sorted(lp_.begin(), lp_.end());
+  if (!sorted) std::sort(lp_.begin(), lp_.end());
+  double left = progress_time, extra = 0.0;
+  for (const auto& [diff, seconds] : lp_) {
+    if (left <= 0.0) break;
+    double take = std::min(left, seconds);
+    extra += diff * take;
+    left -= take;
+  }
+  double total = base + extra;
+  return std::isfinite(total) ? std::max(0.0, total) : kInf;
 }
 
 double ProgressBound::estimate(const core::State& s) {
+  if (!have_origin_) {
+    clock_origin_.assign(clock_rate_.size(), 0.0);
+    for (std::size_t y = 0; y < clock_rate_.size(); ++y) {
+      if (!std::isnan(clock_rate_[y])) clock_origin_[y] = s.values[y] - clock_rate_[y] * s.time;
+    }
+    have_origin_ = true;
+  }
   double bound = 0.0;
-  for (const Candidate& c : candidates_) {
+  for (std::size_t ci = 0; ci < candidates_.size(); ++ci) {
+    const Candidate& c = candidates_[ci];
     const double x = s.values[c.x.index()];
-    // Per goal atom: the least gap over its achievers.
     for (std::size_t g = 0; g < goal_atoms_.size(); ++g) {
       if (s.atoms[goal_atoms_[g].index()]) continue;
-      double least = kInf;
-      std::vector<double> per_achiever(achievers_[g].size(), 0.0);
+      // Per achiever: the progress it still needs (the largest gap over its
+      // needs) and the dwell its landmark demands; the goal atom costs at
+      // least the cheapest achiever.
+      std::vector<double> gap(achievers_[g].size(), 0.0), theta(achievers_[g].size(), -kInf);
       for (std::size_t i = 0; i < c.needs.size(); ++i) {
         const Need& need = c.needs[i];
         if (need.goal_atom != g) continue;
-        double gap = need.from_below ? need.threshold - x : x - need.threshold;
-        double& slot = per_achiever[c.achiever_of[i]];
-        slot = std::max(slot, gap);
+        const std::size_t k = c.achiever_of[i];
+        gap[k] = std::max(gap[k], need.from_below ? need.threshold - x : x - need.threshold);
+        if (need.from_below) theta[k] = std::max(theta[k], need.threshold);
       }
-      for (double gap : per_achiever) least = std::min(least, gap);
-      if (!(least > 0.0) || !std::isfinite(least)) continue;
-      cache_key_.assign({static_cast<double>(&c - candidates_.data()), static_cast<double>(g)});
-      for (std::size_t y = 0; y < clock_rate_.size(); ++y) {
-        if (!std::isnan(clock_rate_[y])) cache_key_.push_back(s.values[y]);
+      const Profile& prof = profile(c, g);
+      double least = kInf;
+      for (std::size_t k = 0; k < achievers_[g].size(); ++k) {
+        double dwell = 0.0;
+        std::size_t mode_index = 0;
+        if (const auto& lm = dwell_[ci][g][k]; lm && std::isfinite(theta[k])) {
+          dwell = lm->dwell_needed(s, c.x, theta[k]);
+          mode_index = static_cast<std::size_t>(
+              std::find(modes_->begin(), modes_->end(), lm->dwell_mode) - modes_->begin());
+        }
+        double progress = std::max(0.0, gap[k]);
+        if (progress <= 0.0 && dwell <= 0.0) {
+          least = 0.0;
+          break;
+        }
+        least = std::min(least, cheapest(prof, s.time, progress, dwell, mode_index));
       }
-      auto it = kappa_cache_.find(cache_key_);
-      if (it == kappa_cache_.end()) it = kappa_cache_.emplace(cache_key_, kappa(c, g, s)).first;
-      double k = it->second;
-      if (k == kInf) return kInf;
-      bound = std::max(bound, k * least);
+      if (least == kInf) return kInf;
+      bound = std::max(bound, least);
     }
   }
   return bound;

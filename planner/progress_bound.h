@@ -4,20 +4,27 @@
 // Let x be a fluent that only processes change (the rover's distance d),
 // with rate rho, and let the goal still need x to grow by D (read from the
 // preconditions of the goal's achievers: arrive needs d >= d-final - tol).
-// Let R be the metric's rate. Over the rest of any plan, integral(rho) >= D
-// wherever rho > 0 counts, and R >= 0 everywhere (increments are checked to
-// be non-negative), so
-//     remaining cost >= integral over {rho > 0} of R
-//                    >= kappa * integral over {rho > 0} of rho  >=  kappa * D
-// with kappa the least R / rho over every state the rest of a plan may be in
-// while rho > 0: the cost of one unit of progress at best. kappa is found by
-// interval evaluation over the bounds that global constraints give every
-// fluent (states outside them are dead), with clock-like fluents between
-// their value now and the largest value the goal's achievers allow, split
-// into pieces along the fluents rho reads (so that R and rho are compared on
-// the same small piece). When an exactly-one group of modes is known, R and
-// rho are taken per mode (the processes that surely run with it for R, those
-// that may for rho).
+// Let R be the metric's rate; R >= 0 everywhere (increments are checked to
+// be non-negative). Time from now on is cut into slices. On slice k, with
+// kappa_k the least R / rho and rho_max the largest rho over every state the
+// rest of a plan may be in then (interval evaluation over the bounds global
+// constraints give every fluent, with the clock-like fluents at their values
+// in the slice, split into pieces along the fluents rho reads, per mode of
+// an exactly-one group when one is known), a unit of progress made in slice
+// k costs at least kappa_k and takes at least 1 / rho_max of its time.
+//
+// A dwell landmark (dwell_landmark.h) may add: the plan must still spend Y
+// time units in a mode m2 where x cannot progress (the rover's cooling),
+// where R is at least beta_k. The remaining cost is then at least the
+// optimum of the linear program
+//     minimise  sum_k kappa_k p_k + beta_k q_k
+//     s.t.      sum_k p_k = D,  sum_k q_k = Y,  p_k / rho_max + q_k <= |slice k|
+// over slices before the achievers' deadline (clock <= t-max). Replacing
+// kappa_k and beta_k by their suffix minima makes them non-decreasing in k,
+// which only lowers the optimum; then some optimum uses the earliest slices
+// (an earlier slice is never dearer), and within them gives progress the
+// time where kappa_k rho_max - beta_k is least. Both are computed exactly.
+// More time needed than the deadline leaves is a proven dead end.
 //
 // Every step is a relaxation, so the bound never exceeds the true cost; if
 // anything it needs is missing (unbounded fluents, external functions
@@ -30,6 +37,7 @@
 
 #include "core/state.h"
 #include "core/task.h"
+#include "planner/dwell_landmark.h"
 #include "planner/interval.h"
 #include "planner/mutex_groups.h"
 
@@ -38,7 +46,8 @@ namespace pddl::planner {
 class ProgressBound {
  public:
   ProgressBound(const core::Task& task, core::NumVarId accumulator, const AtomGroup* modes,
-                const std::vector<Interval>& constraint_box, const std::vector<double>& clock_rate);
+                const std::vector<Interval>& constraint_box, const std::vector<double>& clock_rate,
+                double horizon);
 
   // 0 when nothing is known.
   double estimate(const core::State& s);
@@ -59,26 +68,42 @@ class ProgressBound {
     std::vector<std::int32_t> split_vars;  // fluents rho reads
   };
 
-  double kappa(const Candidate& c, std::size_t goal, const core::State& s);
+  // Bounds on one time slice [t0, t1] of absolute time.
+  struct Slice {
+    double t0 = 0, t1 = 0;
+    double kappa = 0;                // least R / rho where rho can be > 0 (inf: no progress)
+    double rho = 0;                  // largest rho
+    std::vector<double> mode_rate;   // per member of modes_: least R
+  };
+  struct Profile {  // per (candidate, goal atom): slices up to the deadline
+    std::vector<Slice> slices;
+    double rho_max = 0;
+  };
+
+  Slice slice(const Candidate& c, std::size_t goal, double t0, double t1);
+  const Profile& profile(const Candidate& c, std::size_t goal);
+  double cheapest(const Profile& p, double now, double progress, double dwell, std::size_t dwell_mode);
 
   const core::Task& task_;
   core::NumVarId accumulator_;
   const AtomGroup* modes_;
   std::vector<Interval> constraint_box_;
   std::vector<double> clock_rate_;
+  double horizon_;
   // Per goal atom, per clock-like fluent: the largest value any achiever allows.
   std::vector<std::vector<double>> clock_bound_;
   std::vector<core::AtomId> goal_atoms_;
   std::vector<std::vector<std::size_t>> achievers_;  // per goal atom: action indices
   std::vector<Candidate> candidates_;
+  // [candidate][goal atom][achiever]: the dwell landmark, if any.
+  std::vector<std::vector<std::vector<std::optional<DwellLandmark>>>> dwell_;
+  // Clock-like fluents are origin + rate * time in every state.
+  std::vector<double> clock_origin_;
+  bool have_origin_ = false;
+  std::map<std::pair<std::size_t, std::size_t>, Profile> profiles_;
   std::vector<Interval> box_;
   IntervalScratch scratch_;
-  // kappa depends on the state only through the clock-like fluents (the
-  // rest of the box is the constraints'), so it is computed once per
-  // (candidate, goal atom, clock values): the rover's clock takes a few
-  // dozen values in a whole search.
-  std::map<std::vector<double>, double> kappa_cache_;
-  std::vector<double> cache_key_;
+  std::vector<std::pair<double, double>> lp_;  // scratch: (cost difference, seconds)
 };
 
 }  // namespace pddl::planner

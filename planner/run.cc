@@ -80,7 +80,7 @@ int run(const RunOptions& opt, std::ostream& out, std::ostream& err) {
   so.mode = opt.satisficing ? SearchMode::SATISFICING : SearchMode::OPTIMAL;
   so.dominance = !opt.no_dominance;
   if (!opt.quiet) so.progress = [&err](const std::string& line) { err << line << '\n'; };
-  std::string hname = !opt.heuristic.empty() ? opt.heuristic : (opt.satisficing ? "goal-count" : "trr");
+  std::string hname = !opt.heuristic.empty() ? opt.heuristic : (opt.satisficing ? "goal-count" : "auto");
   int code = EXIT_UNSOLVABLE;
 
   for (int round = 0; round <= opt.refine; ++round) {
@@ -90,7 +90,7 @@ int run(const RunOptions& opt, std::ostream& out, std::ostream& err) {
     HeuristicOptions ho{so.dt, so.horizon, !task.metric || task.metric->minimize};
     std::unique_ptr<Heuristic> h = make_heuristic(hname, task, ho);
     if (!h) {
-      err << "planner: unknown heuristic '" << hname << "' (blind, trr, goal-count)\n";
+      err << "planner: unknown heuristic '" << hname << "' (auto, blind, trr, progress, goal-count)\n";
       return EXIT_USAGE;
     }
     if (!opt.quiet) err << "[search] " << (opt.satisficing ? "greedy best-first" : "A*") << " with " << h->name()

@@ -9,6 +9,7 @@
 #include <queue>
 #include <sstream>
 
+#include "planner/safe_levels.h"
 #include "planner/state_registry.h"
 
 namespace pddl::planner {
@@ -72,6 +73,7 @@ class Search {
   Search(const core::Task& task, core::Simulator& sim, Heuristic& h, const SearchOptions& o)
       : task_(task), sim_(sim), heuristic_(h), options_(o),
         roles_(analyse_variables(task, o.dominance)),
+        safe_(task, roles_, o.horizon),
         registry_(task, roles_, o.precision),
         successors_(task, sim, o.dt, o.horizon) {}
 
@@ -91,6 +93,7 @@ class Search {
   Heuristic& heuristic_;
   const SearchOptions& options_;
   VariableRoles roles_;
+  SafeLevels safe_;
   StateRegistry registry_;
   SuccessorGenerator successors_;
   PruneCounter prunes_;
@@ -119,19 +122,25 @@ double Search::path_metric(const core::State& s) const {
 }
 
 // A stored state at least as good as (s, g): equal key (registry chain),
-// no higher path cost, and at least as good on every dominance fluent.
+// no higher path cost, and at least as good on every dominance fluent, or
+// past the level where that fluent no longer matters (safe_levels.h; equal
+// keys mean equal times).
 bool Search::dominates(std::int32_t stored, double g, const core::State& s) const {
   if (nodes_[static_cast<std::size_t>(stored)].g > g + 1e-12) return false;
   StateId id(stored);
   for (std::size_t x = 0; x < roles_.role.size(); ++x) {
     double v = s.values[x];
     switch (roles_.role[x]) {
-      case VarRole::HIGHER_BETTER:
-        if (registry_.value(id, core::NumVarId(static_cast<std::int32_t>(x))) < v) return false;
+      case VarRole::HIGHER_BETTER: {
+        double kept = registry_.value(id, core::NumVarId(static_cast<std::int32_t>(x)));
+        if (kept < v && !safe_.safe(x, kept, s.time)) return false;
         break;
-      case VarRole::LOWER_BETTER:
-        if (registry_.value(id, core::NumVarId(static_cast<std::int32_t>(x))) > v) return false;
+      }
+      case VarRole::LOWER_BETTER: {
+        double kept = registry_.value(id, core::NumVarId(static_cast<std::int32_t>(x)));
+        if (kept > v && !safe_.safe(x, kept, s.time)) return false;
         break;
+      }
       default: break;
     }
   }

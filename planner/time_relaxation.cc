@@ -1,5 +1,6 @@
 #include "planner/time_relaxation.h"
 
+#include "planner/task_bounds.h"
 #include "planner/variable_roles.h"
 
 #include <algorithm>
@@ -25,46 +26,6 @@ bool is_single_var(const core::NumExpr& e, std::int32_t& var) {
   return false;
 }
 
-bool is_constant(const core::NumExpr& e, double& value) {
-  if (e.code.size() == 1 && e.code[0].op == Op::CONST) {
-    value = e.code[0].value;
-    return true;
-  }
-  return false;
-}
-
-// Bounds that a global constraint puts on single fluents: x op c, c op x.
-void collect_bounds(const Condition& c, std::vector<Interval>& box) {
-  if (c.kind == Condition::Kind::AND) {
-    for (const Condition& k : c.kids) collect_bounds(k, box);
-    return;
-  }
-  if (c.kind != Condition::Kind::COMPARE) return;
-  std::int32_t x = -1;
-  double v = 0.0;
-  core::CmpOp op = c.comparison.op;
-  if (is_single_var(c.comparison.lhs, x) && is_constant(c.comparison.rhs, v)) {
-  } else if (is_single_var(c.comparison.rhs, x) && is_constant(c.comparison.lhs, v)) {
-    // c op x  is  x op' c
-    switch (op) {
-      case core::CmpOp::LT: op = core::CmpOp::GT; break;
-      case core::CmpOp::LE: op = core::CmpOp::GE; break;
-      case core::CmpOp::GT: op = core::CmpOp::LT; break;
-      case core::CmpOp::GE: op = core::CmpOp::LE; break;
-      default: break;
-    }
-  } else {
-    return;
-  }
-  Interval& b = box[static_cast<std::size_t>(x)];
-  switch (op) {
-    case core::CmpOp::LT: case core::CmpOp::LE: b.hi = std::min(b.hi, v); break;
-    case core::CmpOp::GT: case core::CmpOp::GE: b.lo = std::max(b.lo, v); break;
-    case core::CmpOp::EQ: b = intersect(b, Interval::point(v)); break;
-    case core::CmpOp::NE: break;
-  }
-}
-
 }  // namespace
 
 TimeRelaxationHeuristic::TimeRelaxationHeuristic(const core::Task& task,
@@ -84,33 +45,11 @@ TimeRelaxationHeuristic::TimeRelaxationHeuristic(const core::Task& task,
     }
   }
 
-  constraint_box_.assign(n, Interval::everything());
-  for (const Condition& c : task.global_constraints) collect_bounds(c, constraint_box_);
+  constraint_box_ = constraint_box(task);
 
-  // Clock-like fluents: changed only by precondition-free processes at a
-  // constant rate, and by nothing discrete.
-  surely_active_.assign(task.processes.size(), false);
-  clock_rate_.assign(n, std::numeric_limits<double>::quiet_NaN());
-  std::vector<int> writers(n, 0);
-  std::vector<bool> discrete(n, false);
-  for (std::size_t p = 0; p < task.processes.size(); ++p) {
-    const core::Process& proc = task.processes[p];
-    surely_active_[p] = proc.precondition.kind == Condition::Kind::TRUE;
-    for (const auto& r : proc.rates) {
-      ++writers[r.var.index()];
-      double v = 0.0;
-      if (surely_active_[p] && is_constant(r.rate, v)) clock_rate_[r.var.index()] = v;
-      else discrete[r.var.index()] = true;  // not clock-like
-    }
-  }
-  // Durative actions' continuous effects make a fluent not clock-like too.
-  const std::vector<bool> written = discretely_changed(task);
-  for (std::size_t x = 0; x < n; ++x) discrete[x] = discrete[x] || written[x];
-  for (const auto& d : task.durative_actions)
-    for (const auto& r : d.continuous) discrete[r.var.index()] = true;
-  for (std::size_t x = 0; x < n; ++x) {
-    if (discrete[x] || writers[x] != 1) clock_rate_[x] = std::numeric_limits<double>::quiet_NaN();
-  }
+  for (std::size_t p = 0; p < task.processes.size(); ++p)
+    surely_active_.push_back(task.processes[p].precondition.kind == Condition::Kind::TRUE);
+  clock_rate_ = clock_rates(task);
 
   // Fluents whose box can matter: read by a condition, or by the change of
   // one that is. Others (the rover's charge and cost) are not tracked in the
@@ -185,7 +124,7 @@ TimeRelaxationHeuristic::TimeRelaxationHeuristic(const core::Task& task,
       if (covers) mode_group_ = static_cast<int>(g);
     }
     const AtomGroup* modes = mode_group_ >= 0 ? &groups_[static_cast<std::size_t>(mode_group_)] : nullptr;
-    progress_.emplace(task, accumulator_, modes, constraint_box_, clock_rate_);
+    progress_.emplace(task, accumulator_, modes, constraint_box_, clock_rate_, options.horizon);
   }
 }
 
@@ -444,6 +383,11 @@ double TimeRelaxationHeuristic::estimate(const core::State& s) {
         }
       }
     }
+    // Events (and anything else) whose conditions can hold somewhere in
+    // the layer may switch modes in the middle of it (the shuttle's cooling
+    // ends half-way through a step): let them apply before bounding the
+    // rate, so that every mode the layer can be in counts.
+    closure(t + dt);
     h += dt * metric_rate_lower_bound();
     t += dt;
     set_clocks(t, 0.0);

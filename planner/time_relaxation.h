@@ -48,6 +48,7 @@ class TimeRelaxationHeuristic final : public Heuristic {
   double estimate(const core::State& s) override;
   bool admissible() const override { return true; }
   std::string name() const override { return layers_ ? "trr" : "progress"; }
+  bool has_progress_bound() const { return progress_ && progress_->active(); }
 
  private:
   enum class MetricKind { NONE, TIME, ACCUMULATOR };

@@ -8,3 +8,7 @@ pddl_add_test(planner_rover_test SOURCES rover_test.cc LIBS pddl_planner)
 add_dependencies(planner_rover_test rover_power)
 target_compile_definitions(planner_rover_test PRIVATE
   ROVER_LIBRARY_DIR="$<TARGET_FILE_DIR:rover_power>")
+pddl_add_test(planner_dwell_landmark_test SOURCES dwell_landmark_test.cc LIBS pddl_planner)
+add_dependencies(planner_dwell_landmark_test rover_power)
+target_compile_definitions(planner_dwell_landmark_test PRIVATE
+  ROVER_LIBRARY_DIR="$<TARGET_FILE_DIR:rover_power>")

@@ -102,6 +102,55 @@ const char* kGearsProblem = R"(
   (:metric minimize (energy)))
 )";
 
+// A small rover: moving 3 m since the last cooling forces a stop and 2 s of
+// cooling before the 4 m can be finished (a dwell landmark: see
+// planner/dwell_landmark.h); the energy rate
+// grows with the clock, the battery is a dominance fluent that becomes safe
+// (planner/safe_levels.h) as the deadline nears.
+const char* kShuttleDomain = R"(
+(define (domain shuttle)
+  (:requirements :fluents :processes :events :negative-preconditions)
+  (:predicates (moving) (cooling) (parked) (done))
+  (:functions (x) (s) (v) (tc) (clock) (battery) (energy))
+  (:constraint range :parameters ()
+    :condition (and (>= (v) 0) (<= (v) 2) (<= (s) 4) (>= (battery) 0)))
+  (:action go :parameters () :precondition (and (parked) (not (done)))
+    :effect (and (not (parked)) (moving)))
+  (:action faster :parameters () :precondition (and (moving) (< (v) 2)) :effect (increase (v) 1))
+  (:action slower :parameters () :precondition (and (moving) (> (v) 0)) :effect (decrease (v) 1))
+  (:action finish :parameters ()
+    :precondition (and (moving) (= (v) 0) (>= (x) 4) (<= (clock) 10))
+    :effect (and (done) (not (moving)) (parked)))
+  (:process time :parameters () :precondition () :effect (increase (clock) (* #t 1)))
+  (:process move :parameters () :precondition (moving)
+    :effect (and (increase (x) (* #t (v))) (increase (s) (* #t (v)))
+                 (decrease (battery) (* #t (v)))
+                 (increase (energy) (* #t (/ (+ 1 (* (v) (v))) (- 20 (clock)))))))
+  (:process cool :parameters () :precondition (cooling)
+    :effect (and (increase (tc) (* #t 1)) (increase (energy) (* #t (/ 3 (- 20 (clock)))))))
+  (:event overheat :parameters () :precondition (and (moving) (>= (s) 3))
+    :effect (and (not (moving)) (cooling) (assign (v) 0) (assign (tc) 0)))
+  (:event cooled :parameters () :precondition (and (cooling) (>= (tc) 2))
+    :effect (and (not (cooling)) (moving) (assign (s) 0))))
+)";
+
+const char* kShuttleProblem = R"(
+(define (problem five) (:domain shuttle)
+  (:init (parked) (= (x) 0) (= (s) 0) (= (v) 0) (= (tc) 0) (= (clock) 0)
+         (= (battery) 20) (= (energy) 0))
+  (:goal (done))
+  (:metric minimize (energy)))
+)";
+
+std::string describe_state(const core::Task& task, const core::State& s) {
+  std::string out;
+  for (std::size_t a = 0; a < s.atoms.size(); ++a)
+    if (s.atoms[a]) out += task.atom_names[a] + " ";
+  for (std::size_t x = 0; x < s.values.size(); ++x)
+    out += task.numvar_names[x] + "=" + std::to_string(s.values[x]) + " ";
+  return out;
+}
+
 struct Case {
   const char* name;
   const char* domain;
@@ -139,7 +188,7 @@ TEST_P(Optimality, AdmissibleHeuristicsNeverOverestimate) {
     reference.solve([&](const core::State& s, double cost_to_go) {
       if (!std::isfinite(cost_to_go)) return;
       ++checked;
-      EXPECT_LE(h->estimate(s), cost_to_go + 1e-9) << name << " at t=" << s.time;
+      EXPECT_LE(h->estimate(s), cost_to_go + 1e-9) << name << " at t=" << s.time << " in " << describe_state(task, s);
     });
     EXPECT_GT(checked, 10);
   }
@@ -150,7 +199,8 @@ INSTANTIATE_TEST_SUITE_P(Metrics, Optimality,
                                            Case{"total-cost", kDeliverDomain, kDeliverProblem, 10.0},
                                            Case{"total-cost-short", kDeliverDomain, kDeliverProblem, 4.0},
                                            Case{"accumulated", kDriveDomain, kDriveProblem, 12.0},
-                                           Case{"gears", kGearsDomain, kGearsProblem, 12.0}),
+                                           Case{"gears", kGearsDomain, kGearsProblem, 12.0},
+                                           Case{"dwell", kShuttleDomain, kShuttleProblem, 10.0}),
                          [](const auto& info) {
                            std::string n = info.param.name;
                            for (char& ch : n) if (ch == '-') ch = '_';

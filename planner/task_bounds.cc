@@ -1,0 +1,135 @@
+#include "planner/task_bounds.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "planner/affine.h"
+#include "planner/mutex_groups.h"
+#include "planner/variable_roles.h"
+
+namespace pddl::planner {
+
+namespace {
+
+using core::Condition;
+using core::Op;
+
+bool is_single_var(const core::NumExpr& e, std::int32_t& var) {
+  if (e.code.size() == 1 && e.code[0].op == Op::VAR) {
+    var = e.code[0].index;
+    return true;
+  }
+  return false;
+}
+
+bool is_constant(const core::NumExpr& e, double& value) {
+  if (e.code.size() == 1 && e.code[0].op == Op::CONST) {
+    value = e.code[0].value;
+    return true;
+  }
+  return false;
+}
+
+// Bounds that a global constraint puts on single fluents: x op c, c op x.
+void collect_bounds(const Condition& c, std::vector<Interval>& box) {
+  if (c.kind == Condition::Kind::AND) {
+    for (const Condition& k : c.kids) collect_bounds(k, box);
+    return;
+  }
+  if (c.kind != Condition::Kind::COMPARE) return;
+  std::int32_t x = -1;
+  double v = 0.0;
+  core::CmpOp op = c.comparison.op;
+  if (is_single_var(c.comparison.lhs, x) && is_constant(c.comparison.rhs, v)) {
+  } else if (is_single_var(c.comparison.rhs, x) && is_constant(c.comparison.lhs, v)) {
+    // c op x  is  x op' c
+    switch (op) {
+      case core::CmpOp::LT: op = core::CmpOp::GT; break;
+      case core::CmpOp::LE: op = core::CmpOp::GE; break;
+      case core::CmpOp::GT: op = core::CmpOp::LT; break;
+      case core::CmpOp::GE: op = core::CmpOp::LE; break;
+      default: break;
+    }
+  } else {
+    return;
+  }
+  Interval& b = box[static_cast<std::size_t>(x)];
+  switch (op) {
+    case core::CmpOp::LT: case core::CmpOp::LE: b.hi = std::min(b.hi, v); break;
+    case core::CmpOp::GT: case core::CmpOp::GE: b.lo = std::max(b.lo, v); break;
+    case core::CmpOp::EQ: b = intersect(b, Interval::point(v)); break;
+    case core::CmpOp::NE: break;
+  }
+}
+
+}  // namespace
+
+std::vector<Interval> constraint_box(const core::Task& task) {
+  std::vector<Interval> box(task.numvar_names.size(), Interval::everything());
+  for (const Condition& c : task.global_constraints) collect_bounds(c, box);
+  return box;
+}
+
+std::vector<double> clock_rates(const core::Task& task) {
+  const std::size_t n = task.numvar_names.size();
+  std::vector<double> rate(n, std::numeric_limits<double>::quiet_NaN());
+  std::vector<int> writers(n, 0);
+  std::vector<bool> discrete(n, false);
+  for (const core::Process& proc : task.processes) {
+    const bool always = proc.precondition.kind == Condition::Kind::TRUE;
+    for (const auto& r : proc.rates) {
+      ++writers[r.var.index()];
+      double v = 0.0;
+      if (always && is_constant(r.rate, v)) rate[r.var.index()] = v;
+      else discrete[r.var.index()] = true;  // not clock-like
+    }
+  }
+  // Discrete effects and durative actions' continuous effects make a fluent
+  // not clock-like too.
+  const std::vector<bool> written = discretely_changed(task);
+  for (std::size_t x = 0; x < n; ++x) discrete[x] = discrete[x] || written[x];
+  for (const auto& d : task.durative_actions)
+    for (const auto& r : d.continuous) discrete[r.var.index()] = true;
+  for (std::size_t x = 0; x < n; ++x) {
+    if (discrete[x] || writers[x] != 1) rate[x] = std::numeric_limits<double>::quiet_NaN();
+  }
+  return rate;
+}
+
+double goal_deadline(const core::Task& task, double horizon) {
+  const std::vector<double> rate = clock_rates(task);
+  const std::size_t n = task.numvar_names.size();
+  auto adds = [](const std::vector<core::EffectSet>& sets, core::AtomId a) {
+    for (const auto& es : sets)
+      if (std::find(es.adds.begin(), es.adds.end(), a) != es.adds.end()) return true;
+    return false;
+  };
+  double deadline = horizon;
+  for (core::AtomId goal : required_atoms(task.goal)) {
+    bool only_actions = true;
+    for (const auto& e : task.events) only_actions = only_actions && !adds(e.effects, goal);
+    for (const auto& d : task.durative_actions)
+      only_actions = only_actions && !adds(d.start_effects, goal) && !adds(d.end_effects, goal);
+    for (const auto& te : task.timed_effects) only_actions = only_actions && !adds({te.effect}, goal);
+    if (!only_actions || task.initial_atoms[goal.index()]) continue;
+    // The latest time any achiever allows.
+    double latest = -std::numeric_limits<double>::infinity();
+    for (const auto& a : task.actions) {
+      if (!adds(a.effects, goal)) continue;
+      double by = std::numeric_limits<double>::infinity();
+      for (const core::Comparison* cmp : top_level_comparisons(a.precondition)) {
+        for (std::size_t y = 0; y < n; ++y) {
+          if (std::isnan(rate[y]) || rate[y] <= 0 || std::isnan(task.initial_values[y])) continue;
+          auto b = bound_on(*cmp, static_cast<std::int32_t>(y), n);
+          if (b && !b->lower) by = std::min(by, (b->root - task.initial_values[y]) / rate[y]);
+        }
+      }
+      latest = std::max(latest, by);
+    }
+    if (latest > -std::numeric_limits<double>::infinity()) deadline = std::min(deadline, latest);
+  }
+  return deadline;
+}
+
+}  // namespace pddl::planner

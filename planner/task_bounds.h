@@ -1,0 +1,29 @@
+// Facts about a grounded task that several parts of the planner read off
+// once: the box that global constraints put on single fluents, the
+// clock-like fluents, and the latest time by which a goal can be reached.
+#pragma once
+
+#include <vector>
+
+#include "core/task.h"
+#include "planner/interval.h"
+
+namespace pddl::planner {
+
+// By NumVarId: the bounds `x op c` / `c op x` in the top-level conjunctions
+// of the global constraints. A state outside the box is dead.
+std::vector<Interval> constraint_box(const core::Task& task);
+
+// By NumVarId: the constant rate of a clock-like fluent (changed only by one
+// precondition-free process at a constant rate, and by nothing discrete), NaN
+// for every other fluent. A clock-like fluent equals its initial value plus
+// rate * time in every state.
+std::vector<double> clock_rates(const core::Task& task);
+
+// The latest absolute time at which a goal state can be reached: the
+// horizon, or earlier when every achiever of some goal atom (a goal atom
+// that only actions add) requires a clock-like fluent to be at most a bound,
+// as the rover's arrive requires clock <= t-max.
+double goal_deadline(const core::Task& task, double horizon);
+
+}  // namespace pddl::planner

@@ -1,0 +1,212 @@
+// The dwell landmarks and safe levels read off a task's structure: found
+// where the pattern holds (the rover's cooling and charge, a small shuttle),
+// not found where one step of it breaks, and the numbers they give.
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "core/load.h"
+#include "core/simulator.h"
+#include "planner/dwell_landmark.h"
+#include "planner/mutex_groups.h"
+#include "planner/safe_levels.h"
+#include "planner/task_bounds.h"
+#include "planner/variable_roles.h"
+#include "tests/planner/planner_test_util.h"
+
+namespace pddl::planner::testing {
+namespace {
+
+// As in optimality_test.cc: 3 m since the last cooling force 2 s of cooling.
+const char* kShuttle = R"(
+(define (domain shuttle)
+  (:requirements :fluents :processes :events :negative-preconditions)
+  (:predicates (moving) (cooling) (parked) (done))
+  (:functions (x) (s) (v) (tc) (clock) (battery) (energy))
+  (:constraint range :parameters ()
+    :condition (and (>= (v) 0) (<= (v) 2) (<= (s) 4) (>= (battery) 0)))
+  (:action go :parameters () :precondition (and (parked) (not (done)))
+    :effect (and (not (parked)) (moving)))
+  (:action faster :parameters () :precondition (and (moving) (< (v) 2)) :effect (increase (v) 1))
+  (:action slower :parameters () :precondition (and (moving) (> (v) 0)) :effect (decrease (v) 1))
+  (:action finish :parameters ()
+    :precondition (and (moving) (= (v) 0) (>= (x) GOAL) (<= (clock) 14))
+    :effect (and (done) (not (moving)) (parked)))
+  (:process time :parameters () :precondition () :effect (increase (clock) (* #t 1)))
+  (:process move :parameters () :precondition (moving)
+    :effect (and (increase (x) (* #t (v))) (increase (s) (* #t (v)))
+                 (decrease (battery) (* #t (v)))
+                 (increase (energy) (* #t (/ (+ 1 (* (v) (v))) (- 20 (clock)))))))
+  (:process cool :parameters () :precondition (cooling)
+    :effect (and (increase (tc) (* #t 1)) (increase (energy) (* #t (/ 3 (- 20 (clock)))))))
+  (:event overheat :parameters () :precondition (and (moving) (>= (s) 3))
+    :effect (and (not (moving)) (cooling) (assign (v) 0) (assign (tc) 0)))
+  (:event cooled :parameters () :precondition (and (cooling) (>= (tc) 2))
+    :effect (and (not (cooling)) (moving) COOLED)))
+)";
+
+const char* kShuttleProblem = R"(
+(define (problem five) (:domain shuttle)
+  (:init (parked) (= (x) 0) (= (s) 0) (= (v) 0) (= (tc) 0) (= (clock) 0)
+         (= (battery) 20) (= (energy) 0))
+  (:goal (done))
+  (:metric minimize (energy)))
+)";
+
+std::string shuttle(const std::string& goal, const std::string& cooled = "(assign (s) 0)") {
+  std::string d = kShuttle;
+  d.replace(d.find("GOAL"), 4, goal);
+  d.replace(d.find("COOLED"), 6, cooled);
+  return d;
+}
+
+std::size_t action_index(const core::Task& task, const std::string& name) {
+  for (std::size_t a = 0; a < task.actions.size(); ++a)
+    if (task.actions[a].name == name) return a;
+  throw std::runtime_error("no action " + name);
+}
+
+core::AtomId atom(const core::Task& task, const std::string& name) {
+  for (std::size_t a = 0; a < task.atom_names.size(); ++a)
+    if (task.atom_names[a] == name) return core::AtomId(static_cast<std::int32_t>(a));
+  throw std::runtime_error("no atom " + name);
+}
+
+core::NumVarId var(const core::Task& task, const std::string& name) {
+  for (std::size_t x = 0; x < task.numvar_names.size(); ++x)
+    if (task.numvar_names[x] == name) return core::NumVarId(static_cast<std::int32_t>(x));
+  throw std::runtime_error("no fluent " + name);
+}
+
+const AtomGroup& group_with(const std::vector<AtomGroup>& groups, const core::Task& task,
+                            const std::string& atom) {
+  for (const AtomGroup& g : groups)
+    for (core::AtomId a : g)
+      if (task.atom_names[a.index()] == atom) return g;
+  throw std::runtime_error("no group with " + atom);
+}
+
+std::optional<DwellLandmark> landmark(const core::Task& task, const std::string& achiever,
+                                      const std::string& mode_atom) {
+  auto groups = find_exactly_one_groups(task);
+  return find_dwell_landmark(task, var(task, "x"), action_index(task, achiever),
+                             group_with(groups, task, mode_atom), constraint_box(task));
+}
+
+core::State initial(const core::Task& task) {
+  core::Simulator sim(task);
+  core::State s = sim.initial_state();
+  EXPECT_TRUE(sim.start(s).ok());
+  return s;
+}
+
+TEST(DwellLandmark, FoundOnTheShuttle) {
+  core::Task task = ground_or_fail(shuttle("5"), kShuttleProblem);
+  auto lm = landmark(task, "finish", "moving");
+  ASSERT_TRUE(lm.has_value());
+  EXPECT_EQ(task.numvar_names[lm->companion.index()], "s");
+  EXPECT_EQ(task.numvar_names[lm->timer.index()], "tc");
+  EXPECT_EQ(task.atom_names[lm->dwell_mode.index()], "cooling");
+  EXPECT_DOUBLE_EQ(lm->cap, 3.0);
+  EXPECT_DOUBLE_EQ(lm->gain, 4.0);  // s <= 4, reset to 0
+  EXPECT_DOUBLE_EQ(lm->threshold, 2.0);
+  EXPECT_DOUBLE_EQ(lm->entry, 0.0);
+  EXPECT_TRUE(lm->one_dwell_per_reset);
+
+  // x - s must grow from 0 to more than 5 - 3: one reset, 2 s of cooling.
+  core::State s = initial(task);
+  const core::NumVarId x = var(task, "x");
+  EXPECT_DOUBLE_EQ(lm->dwell_needed(s, x, 5.0), 2.0);
+  // Cooling for 1.5 s already: 0.5 s left.
+  s.atoms[atom(task, "moving").index()] = false;
+  s.atoms[atom(task, "cooling").index()] = true;
+  s.values[var(task, "x").index()] = 3.0;
+  s.values[var(task, "s").index()] = 3.0;
+  s.values[var(task, "tc").index()] = 1.5;
+  EXPECT_DOUBLE_EQ(lm->dwell_needed(s, x, 5.0), 0.5);
+  // After the reset x - s = 3 > 5 - 3: no more cooling needed.
+  s.atoms[atom(task, "cooling").index()] = false;
+  s.atoms[atom(task, "moving").index()] = true;
+  s.values[var(task, "s").index()] = 0.0;
+  EXPECT_DOUBLE_EQ(lm->dwell_needed(s, x, 5.0), 0.0);
+}
+
+TEST(DwellLandmark, CountsEveryResetALongJourneyNeeds) {
+  // 12 m: x - s must exceed 9, each reset adds at most 4: three coolings.
+  core::Task task = ground_or_fail(shuttle("12"), kShuttleProblem);
+  auto lm = landmark(task, "finish", "moving");
+  ASSERT_TRUE(lm.has_value());
+  EXPECT_DOUBLE_EQ(lm->dwell_needed(initial(task), var(task, "x"), 12.0), 6.0);
+}
+
+TEST(DwellLandmark, NotFoundWhenAResetIsNotAConstantAssignment) {
+  for (const char* cooled : {"(decrease (s) 3)", "(assign (s) (- (s) 3))"}) {
+    core::Task task = ground_or_fail(shuttle("5", cooled), kShuttleProblem);
+    EXPECT_FALSE(landmark(task, "finish", "moving").has_value()) << cooled;
+  }
+}
+
+TEST(DwellLandmark, NotFoundWhenTheTimerIsNotResetOnEntry) {
+  std::string d = shuttle("5");
+  d.replace(d.find("(assign (tc) 0)"), 15, "");
+  core::Task task = ground_or_fail(d, kShuttleProblem);
+  EXPECT_FALSE(landmark(task, "finish", "moving").has_value());
+}
+
+core::Task load_rover(const std::string& problem) {
+  DiagnosticSink sink;
+  core::LoadOptions lo;
+  lo.external_path = {ROVER_LIBRARY_DIR};
+  auto task = core::load_task(PDDL_SOURCE_DIR "/domains/rover-domain.pddl",
+                              PDDL_SOURCE_DIR "/problems/" + problem, lo, sink);
+  std::ostringstream msgs;
+  sink.print(msgs);
+  if (!task) throw std::runtime_error(msgs.str());
+  return std::move(*task);
+}
+
+TEST(DwellLandmark, TheRoverMustCoolOnceFor2mAndThriceFor5m) {
+  for (auto [problem, theta, coolings] :
+       {std::tuple{"rover-problem.pddl", 199.0, 1}, std::tuple{"rover-5m.pddl", 499.0, 3}}) {
+    core::Task task = load_rover(problem);
+    auto groups = find_exactly_one_groups(task);
+    auto lm = find_dwell_landmark(task, var(task, "d"), action_index(task, "arrive"),
+                                  group_with(groups, task, "running"), constraint_box(task));
+    ASSERT_TRUE(lm.has_value()) << problem;
+    EXPECT_EQ(task.numvar_names[lm->companion.index()], "s");
+    EXPECT_EQ(task.atom_names[lm->dwell_mode.index()], "cooling");
+    EXPECT_DOUBLE_EQ(lm->cap, 130.0);
+    EXPECT_NEAR(lm->gain, 130.0 + 24.35, 0.05);  // d-max plus the braking distance from v-max
+    EXPECT_DOUBLE_EQ(lm->dwell_needed(initial(task), var(task, "d"), theta), 6.0 * coolings) << problem;
+  }
+}
+
+TEST(SafeLevels, TheShuttleBatteryMattersOnlyEarly) {
+  core::Task task = ground_or_fail(shuttle("5"), kShuttleProblem);
+  VariableRoles roles = analyse_variables(task, true);
+  const std::size_t battery = var(task, "battery").index();
+  ASSERT_EQ(roles.role[battery], VarRole::HIGHER_BETTER);
+  SafeLevels safe(task, roles, 100.0);
+  EXPECT_DOUBLE_EQ(safe.deadline(), 14.0);  // finish needs clock <= 14
+  // It falls at most 2 per second: 20 could run out before t = 14 from t = 0,
+  // not from t = 5.
+  EXPECT_FALSE(safe.safe(battery, 20.0, 0.0));
+  EXPECT_TRUE(safe.safe(battery, 20.0, 5.0));
+  EXPECT_FALSE(safe.safe(battery, 17.0, 5.0));
+}
+
+TEST(SafeLevels, TheRoverChargeIsSafeUnlessTheBatteryIsSmall) {
+  for (auto [problem, expected] : {std::pair{"rover-problem.pddl", true}, std::pair{"rover-small-battery.pddl", false}}) {
+    core::Task task = load_rover(problem);
+    VariableRoles roles = analyse_variables(task, true);
+    const std::size_t charge = var(task, "charge").index();
+    ASSERT_EQ(roles.role[charge], VarRole::HIGHER_BETTER);
+    SafeLevels safe(task, roles, 3600.0);
+    EXPECT_DOUBLE_EQ(safe.deadline(), 60.0);
+    core::State s0 = initial(task);
+    EXPECT_EQ(safe.safe(charge, s0.values[charge], 0.0), expected) << problem;
+  }
+}
+
+}  // namespace
+}  // namespace pddl::planner::testing
