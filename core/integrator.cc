@@ -162,12 +162,24 @@ class StepIntegrator final : public Integrator {
         numeric_.push_back(v);
       }
     }
+    numeric_terms_.clear();
+    for (std::size_t i = 0; i < flow_->terms.size(); ++i) {
+      if (degree_[flow_->terms[i].var.index()] == kNotPolynomial) numeric_terms_.push_back(i);
+    }
   }
 
-  // f(t, x) with the exact fluents first set to their value at t.
+  // f(t, x) for the numeric fluents, with the exact fluents first set to
+  // their value at t. The steppers read only the numeric entries of dxdt,
+  // so only their terms are evaluated (the rover: 2 of 7).
   bool derivative(double t, std::span<double> x, std::span<double> dxdt) {
     if (!exact_.empty()) taylor_.evaluate(t - t0_, x);
-    flow_derivative(*flow_, x, t, dxdt);
+    for (std::size_t v : numeric_) dxdt[v] = 0.0;
+    EvalContext ctx{x, t, 0.0, flow_->externals};
+    for (std::size_t i : numeric_terms_) {
+      const FlowTerm& term = flow_->terms[i];
+      ctx.duration = term.duration;
+      dxdt[term.var.index()] += evaluate(*term.rate, ctx);
+    }
     for (std::size_t v : numeric_) {
       if (!std::isfinite(dxdt[v])) return false;
     }
@@ -298,6 +310,7 @@ class StepIntegrator final : public Integrator {
   std::vector<char> flowing_;
   std::vector<int> degree_;
   std::vector<std::size_t> exact_, numeric_;
+  std::vector<std::size_t> numeric_terms_;  // indices into flow_->terms
   TaylorPolynomials taylor_;
   std::vector<double> checkpoint_t_, checkpoint_x_;
   std::vector<double> scratch_;
