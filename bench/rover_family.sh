@@ -2,7 +2,9 @@
 # Runs the planner on the rover family (problems/rover-*.pddl) and prints, per
 # problem: exit status, states expanded and generated, search time, peak
 # memory, plan cost, plan duration and validity (our validator), with the
-# paper's UPMurphi figures beside the base problem; then a scaling table
+# paper's UPMurphi figures beside the base problem, and whether the outcome
+# agrees with problems/known-answers.tsv (ok, DIFFERS, or - when the table
+# has no row for the problem); then a scaling table
 # (journey length against time and memory) and the machine it ran on.
 #
 #   bench/rover_family.sh [TIME_LIMIT=600]
@@ -56,8 +58,8 @@ run_one() {
   rc=$?
 }
 
-printf '%-26s %-10s %4s %10s %10s %9s %9s %10s %8s %-8s\n' problem status runs expanded generated \
-  search_s peak_MB cost duration validity
+printf '%-26s %-10s %4s %10s %10s %9s %9s %10s %8s %-8s %-7s\n' problem status runs expanded generated \
+  search_s peak_MB cost duration validity known
 echo "problem,journey_m,status,search_s,peak_mb,expanded" >"$out/scaling.csv"
 scaling=()
 declare -A seen=()
@@ -90,8 +92,21 @@ for p in "$root"/problems/rover-problem.pddl "$root"/problems/rover-*.pddl; do
     "$validate" "$domain" "$p" "$out/$name.1.plan" >"$out/$name.1.val" 2>&1
     case $? in 0) val=valid ;; 7) val=INVALID ;; *) val=error ;; esac
   fi
-  printf '%-26s %-10s %4s %10s %10s %9s %9s %10s %8s %-8s\n' "$name" "$(status_name $first_rc)" "$n" \
-    "$exp" "$gen" "$s_med" "$m_med" "$cost" "$dur" "$val"
+  # Against the table of known answers: same exit code and, where it
+  # gives one, the same optimal cost to a relative 1e-6.
+  known=-
+  row=$(awk -F '\t' -v p="$name.pddl" '$1 == p' "$root/problems/known-answers.tsv")
+  if [ -n "$row" ]; then
+    IFS=$'\t' read -r _ want_rc want_cost _ _ <<<"$row"
+    known=ok
+    [ "$first_rc" = "$want_rc" ] || known=DIFFERS
+    if [ "$want_cost" != - ]; then
+      awk -v c="$(json_stat "$j" .cost)" -v e="$want_cost" \
+        'BEGIN { d = c - e; if (d < 0) d = -d; exit !(d <= 1e-6 * e) }' || known=DIFFERS
+    fi
+  fi
+  printf '%-26s %-10s %4s %10s %10s %9s %9s %10s %8s %-8s %-7s\n' "$name" "$(status_name $first_rc)" "$n" \
+    "$exp" "$gen" "$s_med" "$m_med" "$cost" "$dur" "$val" "$known"
   if [ "$name" = rover-problem ]; then
     printf '%-26s %-10s %4s %10s %10s %9s %9s\n' "  UPMurphi (paper)" solved 1 "939,477*" - 2257 500
   fi

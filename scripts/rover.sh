@@ -1,12 +1,17 @@
 #!/usr/bin/env bash
-# The main job: install what is missing, build, and plan the rover case study
-# (domains/rover-domain.pddl, problems/rover-problem.pddl); the plan is then
-# validated in continuous time. The progress bound alone is the cheapest
-# admissible heuristic here (trr expands 1% fewer states at 1.5x the time).
-# Extra arguments go to the planner.
+# The main job: install what is missing, build, plan the rover case study
+# (domains/rover-domain.pddl, problems/rover-problem.pddl) with its timeline
+# and summary (--report), then check the written plan with the validator.
+# Extra arguments go to the planner. Exit status: the planner's, or the
+# validator's when the planner succeeded and the validator did not.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/install-deps.sh"
 "$root/scripts/build.sh"
-exec "$root/build/planner/planner" "$root/domains/rover-domain.pddl" \
-  "$root/problems/rover-problem.pddl" --heuristic progress --report "$@"
+domain=$root/domains/rover-domain.pddl
+problem=$root/problems/rover-problem.pddl
+plan=$root/build/rover-problem.plan
+"$root/build/planner/planner" "$domain" "$problem" --report --plan-out "$plan" "$@"
+echo
+echo "validate $domain $problem $plan"
+"$root/build/validator/validate" "$domain" "$problem" "$plan"

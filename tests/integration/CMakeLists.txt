@@ -21,5 +21,18 @@ if(NOT PDDL_JQ)
 endif()
 pddl_add_integration_test(tank)
 pddl_add_integration_test(parse)
-# About 10 s in a Release build (the search exhausts the space: 191k states).
-pddl_add_integration_test(infeasible)
+# One test per row of problems/known-answers.tsv checked by `test` (each a
+# few seconds in a Release build; the small-battery row exhausts 191k states).
+file(STRINGS ${PROJECT_SOURCE_DIR}/problems/known-answers.tsv known_rows REGEX "^[^#].*\ttest$")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/problems/known-answers.tsv)
+foreach(row IN LISTS known_rows)
+  string(REGEX MATCH "^[^\t]+" problem "${row}")
+  string(REGEX REPLACE "\\.pddl$" "" name "${problem}")
+  add_test(NAME integration_known_${name}
+    COMMAND ${PDDL_BASH} ${integration_script} $<TARGET_FILE:planner> $<TARGET_FILE:validate>
+            ${PROJECT_SOURCE_DIR} ${integration_work}/known_${name} known:${problem})
+  set_tests_properties(integration_known_${name} PROPERTIES TIMEOUT 120 LABELS integration)
+endforeach()
+if(NOT known_rows)
+  message(FATAL_ERROR "no test rows read from problems/known-answers.tsv")
+endif()

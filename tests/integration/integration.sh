@@ -11,7 +11,9 @@
 #               closed one second early (exit 7)
 #   parse       `planner --parse-only` on the rover exits 0 and prints the
 #               summary line naming domain and problem
-#   infeasible  the small-battery rover has no plan: exit code 4 within 60 s
+#   known:P     the rover domain with problems/P as problems/known-answers.tsv
+#               says: the exit code, the optimal cost (relative 1e-6), the
+#               message; a plan it writes must pass `validate`
 set -u
 planner=$1 validate=$2 src=$3 work=$4 check=$5
 mkdir -p "$work"
@@ -53,14 +55,31 @@ parse)
     fail "no summary line in: $out"
   echo "$out"
   ;;
-infeasible)
+known:*)
+  problem=${check#known:}
+  row=$(awk -F '\t' -v p="$problem" '$1 == p' "$src/problems/known-answers.tsv")
+  [ -n "$row" ] || fail "$problem is not in problems/known-answers.tsv"
+  IFS=$'\t' read -r _ want_rc want_cost expect _ <<<"$row"
+  dom=$src/domains/rover-domain.pddl
+  prob=$src/problems/$problem
+  rm -f "$work/plan" "$work/stats.json"
   start=$(date +%s)
-  "$planner" "$src/domains/rover-domain.pddl" "$src/problems/rover-small-battery.pddl" --quiet \
-    --time-limit 60 >"$work/small-battery.out" 2>"$work/small-battery.err"
+  "$planner" "$dom" "$prob" --time-limit 60 --json "$work/stats.json" --plan-out "$work/plan" \
+    >"$work/out" 2>"$work/err"
   rc=$?
   secs=$(($(date +%s) - start))
-  [ $rc -eq 4 ] || fail "small-battery rover exited with $rc after ${secs} s (expected 4): $(tail -3 "$work/small-battery.err")"
-  echo "small-battery: exit 4 after ${secs} s: $(grep -m1 'no plan' "$work/small-battery.err")"
+  [ "$rc" -eq "$want_rc" ] || fail "$problem: exit $rc after ${secs} s, expected $want_rc: $(tail -3 "$work/err")"
+  if [ "$expect" != "-" ]; then
+    grep -q -- "$expect" "$work/err" || fail "$problem: stderr does not mention '$expect': $(tail -3 "$work/err")"
+  fi
+  if [ "$want_cost" != "-" ]; then
+    cost=$(jq -r '.rounds | last | .cost' "$work/stats.json")
+    awk -v c="$cost" -v e="$want_cost" 'BEGIN { d = c - e; if (d < 0) d = -d; exit !(d <= 1e-6 * e) }' ||
+      fail "$problem: cost $cost, known optimum $want_cost"
+    "$validate" "$dom" "$prob" "$work/plan" >"$work/val" 2>&1 ||
+      fail "$problem: validate rejects the plan: $(tail -3 "$work/val")"
+  fi
+  echo "$problem: exit $rc, cost ${cost:--} after ${secs} s, as known"
   ;;
 *) fail "unknown check $check" ;;
 esac
