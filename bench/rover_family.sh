@@ -2,7 +2,8 @@
 # Runs the planner on the rover family (problems/rover-*.pddl) and prints, per
 # problem: exit status, states expanded and generated, search time, peak
 # memory, plan cost, plan duration and validity (our validator), with the
-# paper's UPMurphi figures beside the base problem, and whether the outcome
+# paper's UPMurphi figures and a blind uniform-cost search (whose cost must
+# equal A*'s: the known column) beside the base problem, and whether the outcome
 # agrees with problems/known-answers.tsv (ok, DIFFERS, or - when the table
 # has no row for the problem); then a scaling table
 # (journey length against time and memory) and the machine it ran on.
@@ -108,6 +109,17 @@ for p in "$root"/problems/rover-problem.pddl "$root"/problems/rover-*.pddl; do
   printf '%-26s %-10s %4s %10s %10s %9s %9s %10s %8s %-8s %-7s\n' "$name" "$(status_name $first_rc)" "$n" \
     "$exp" "$gen" "$s_med" "$m_med" "$cost" "$dur" "$val" "$known"
   if [ "$name" = rover-problem ]; then
+    # Blind uniform-cost search on the same model: its cost must equal A*'s.
+    PLANNER_FLAGS="${PLANNER_FLAGS:-} --heuristic blind" run_one "$p" "$name.blind"
+    bj=$out/$name.blind.json
+    bcost=$(json_stat "$bj" .cost)
+    same=DIFFERS
+    awk -v a="$bcost" -v b="$(json_stat "$j" .cost)" 'BEGIN { exit !(a == b) }' && same=ok
+    [ "$bcost" != - ] && bcost=$(printf '%.3f' "$bcost")
+    printf '%-26s %-10s %4s %10s %10s %9s %9s %10s %8s %-8s %-7s\n' "  same, blind search" \
+      "$(status_name $rc)" 1 "$(json_stat "$bj" .expanded)" "$(json_stat "$bj" .generated)" \
+      "$(printf '%.2f' "$(json_stat "$bj" .search_seconds)")" \
+      "$(awk -v k="$(json_stat "$bj" .peak_rss_kb)" 'BEGIN { printf "%.0f", k / 1024 }')" "$bcost" - - "$same"
     printf '%-26s %-10s %4s %10s %10s %9s %9s\n' "  UPMurphi (paper)" solved 1 "939,477*" - 2257 500
   fi
   case $name in rover-problem|rover-[0-9]*m)

@@ -12,6 +12,7 @@ add_library(pddl_planner
   affine.cc
   task_bounds.cc
   safe_levels.cc
+  time_shift.cc
   dwell_landmark.cc
   plan_writer.cc
   plan_report.cc

@@ -24,6 +24,8 @@ void print_statistics(std::ostream& err, const SearchResult& r, double dt) {
       << s.stored_states << ", dominated " << s.dominated << ", dead ends " << s.dead_ends << "\n";
   err << "[search] " << s.search_seconds << " s, peak memory " << s.peak_rss_kb / 1024 << " MB, "
       << "registry " << s.registry_bytes / 1024 << " KB\n";
+  err << "[search] time-shift dominance: "
+      << (s.time_shift ? std::string("on") : "off (" + s.time_shift_off + ")") << "\n";
   if (r.negative_increments) {
     err << "[search] the metric decreased along some transition: searched the whole space "
            "within the horizon (branch and bound)\n";
@@ -37,7 +39,8 @@ nlohmann::json statistics_json(const SearchResult& r) {
                       {"evaluated", s.evaluated},            {"stored", s.stored_states},
                       {"dominated", s.dominated},            {"dead_ends", s.dead_ends},
                       {"search_seconds", s.search_seconds},  {"peak_rss_kb", s.peak_rss_kb},
-                      {"registry_bytes", s.registry_bytes},  {"negative_increments", r.negative_increments}};
+                      {"registry_bytes", s.registry_bytes},  {"negative_increments", r.negative_increments},
+                      {"time_shift", s.time_shift}};
   if (r.status == SearchStatus::SOLVED) {
     j["cost"] = r.cost;
     j["metric"] = r.metric;

@@ -11,6 +11,7 @@
 
 #include "planner/safe_levels.h"
 #include "planner/state_registry.h"
+#include "planner/time_shift.h"
 
 namespace pddl::planner {
 
@@ -74,7 +75,8 @@ class Search {
       : task_(task), sim_(sim), heuristic_(h), options_(o),
         roles_(analyse_variables(task, o.dominance)),
         safe_(task, roles_, o.horizon),
-        registry_(task, roles_, o.precision),
+        shift_(o.dominance ? find_time_shift(task, roles_, o.horizon) : TimeShift{false, {}, "--no-dominance"}),
+        registry_(task, roles_, o.precision, shift_.enabled ? shift_.rate : std::vector<double>{}),
         successors_(task, sim, o.dt, o.horizon) {}
 
   SearchResult run();
@@ -94,6 +96,7 @@ class Search {
   const SearchOptions& options_;
   VariableRoles roles_;
   SafeLevels safe_;
+  TimeShift shift_;
   StateRegistry registry_;
   SuccessorGenerator successors_;
   PruneCounter prunes_;
@@ -123,22 +126,28 @@ double Search::path_metric(const core::State& s) const {
 
 // A stored state at least as good as (s, g): equal key (registry chain),
 // no higher path cost, and at least as good on every dominance fluent, or
-// past the level where that fluent no longer matters (safe_levels.h; equal
-// keys mean equal times).
+// past the level where that fluent no longer matters at its time
+// (safe_levels.h). With time-shift dominance (time_shift.h) equal keys may
+// come at different times, and the stored state must be no later.
 bool Search::dominates(std::int32_t stored, double g, const core::State& s) const {
   if (nodes_[static_cast<std::size_t>(stored)].g > g + 1e-12) return false;
   StateId id(stored);
+  double kept_time = s.time;
+  if (shift_.enabled) {
+    kept_time = registry_.time_of(id);
+    if (kept_time > s.time + 1e-9) return false;
+  }
   for (std::size_t x = 0; x < roles_.role.size(); ++x) {
     double v = s.values[x];
     switch (roles_.role[x]) {
       case VarRole::HIGHER_BETTER: {
         double kept = registry_.value(id, core::NumVarId(static_cast<std::int32_t>(x)));
-        if (kept < v && !safe_.safe(x, kept, s.time)) return false;
+        if (kept < v && !safe_.safe(x, kept, kept_time)) return false;
         break;
       }
       case VarRole::LOWER_BETTER: {
         double kept = registry_.value(id, core::NumVarId(static_cast<std::int32_t>(x)));
-        if (kept > v && !safe_.safe(x, kept, s.time)) return false;
+        if (kept > v && !safe_.safe(x, kept, kept_time)) return false;
         break;
       }
       default: break;
@@ -312,6 +321,8 @@ SearchResult Search::run() {
   stats_.search_seconds = elapsed();
   stats_.peak_rss_kb = peak_rss_kb();
   stats_.prune_reasons = prunes_.reasons();
+  stats_.time_shift = shift_.enabled;
+  stats_.time_shift_off = shift_.why_not;
   result.stats = stats_;
   result.roles = roles_;
   return result;

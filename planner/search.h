@@ -72,6 +72,9 @@ struct SearchStatistics {
   std::size_t registry_bytes = 0;
   double last_f = 0.0;
   std::vector<std::pair<std::int64_t, std::string>> prune_reasons;
+  // Time-shift dominance (time_shift.h): on, or why it is off.
+  bool time_shift = false;
+  std::string time_shift_off;
 };
 
 struct SearchResult {

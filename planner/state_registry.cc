@@ -22,8 +22,10 @@ double from_bits(std::uint64_t w) { return std::bit_cast<double>(w); }
 
 }  // namespace
 
-StateRegistry::StateRegistry(const core::Task& task, const VariableRoles& roles, double precision)
-    : task_(task), precision_(precision) {
+StateRegistry::StateRegistry(const core::Task& task, const VariableRoles& roles, double precision,
+                             const std::vector<double>& shift_rate)
+    : task_(task), precision_(precision), shift_rate_(shift_rate) {
+  tail_first_ = shift_rate_.empty() ? 0 : 1;
   std::size_t n = task.numvar_names.size();
   tail_slot_.assign(n, -1);
   key_slot_.assign(n, -1);
@@ -34,7 +36,8 @@ StateRegistry::StateRegistry(const core::Task& task, const VariableRoles& roles,
       key_slot_[x] = static_cast<std::int32_t>(key_vars_.size());
       key_vars_.push_back(xi);
     }
-    if (!in_key || precision_ > 0.0) {
+    bool shifted = !shift_rate_.empty() && shift_rate_[x] != 0.0;
+    if (!in_key || precision_ > 0.0 || shifted) {
       tail_slot_[x] = static_cast<std::int32_t>(tail_vars_.size());
       tail_vars_.push_back(xi);
     }
@@ -45,7 +48,8 @@ StateRegistry::StateRegistry(const core::Task& task, const VariableRoles& roles,
 
 void StateRegistry::pack(const core::State& s) {
   scratch_.clear();
-  scratch_.push_back(canonical_bits(s.time));
+  const bool shift = !shift_rate_.empty();
+  scratch_.push_back(shift ? 0 : canonical_bits(s.time));
   scratch_.push_back(static_cast<std::uint64_t>(s.next_timed_effect) |
                      (static_cast<std::uint64_t>(s.running.size()) << 32));
   scratch_.push_back(s.fired_now.size());
@@ -62,6 +66,7 @@ void StateRegistry::pack(const core::State& s) {
   for (core::EventId e : s.fired_now) scratch_.push_back(static_cast<std::uint64_t>(e.value()));
   for (std::int32_t x : key_vars_) {
     double v = s.values[static_cast<std::size_t>(x)];
+    if (shift && shift_rate_[static_cast<std::size_t>(x)] != 0.0) v -= shift_rate_[static_cast<std::size_t>(x)] * s.time;
     if (precision_ > 0.0 && std::isfinite(v)) {
       scratch_.push_back(static_cast<std::uint64_t>(std::llround(v / precision_)));
     } else {
@@ -69,6 +74,7 @@ void StateRegistry::pack(const core::State& s) {
     }
   }
   scratch_key_words_ = static_cast<std::uint32_t>(scratch_.size());
+  if (shift) scratch_.push_back(canonical_bits(s.time));
   for (std::int32_t x : tail_vars_) {
     scratch_.push_back(canonical_bits(s.values[static_cast<std::size_t>(x)]));
   }
@@ -131,7 +137,7 @@ StateId StateRegistry::insert_packed() {
 void StateRegistry::unpack(StateId id, core::State& out) const {
   const Record& r = records_[id.index()];
   const std::uint64_t* w = pool_.data() + r.offset;
-  out.time = from_bits(w[0]);
+  out.time = from_bits(w[tail_first_ ? r.key_words : 0]);
   out.next_timed_effect = static_cast<std::uint32_t>(w[1] & 0xffffffffULL);
   std::size_t nrunning = w[1] >> 32;
   std::size_t nfired = w[2];
@@ -153,7 +159,7 @@ void StateRegistry::unpack(StateId id, core::State& out) const {
   }
   out.values.resize(task_.numvar_names.size());
   std::size_t key_base = pos;
-  std::size_t tail_base = r.key_words;
+  std::size_t tail_base = r.key_words + tail_first_;
   for (std::size_t x = 0; x < out.values.size(); ++x) {
     if (tail_slot_[x] >= 0) {
       out.values[x] = from_bits(w[tail_base + static_cast<std::size_t>(tail_slot_[x])]);
@@ -167,10 +173,15 @@ double StateRegistry::value(StateId id, core::NumVarId var) const {
   const Record& r = records_[id.index()];
   const std::uint64_t* w = pool_.data() + r.offset;
   std::int32_t t = tail_slot_[var.index()];
-  if (t >= 0) return from_bits(w[r.key_words + static_cast<std::size_t>(t)]);
+  if (t >= 0) return from_bits(w[r.key_words + tail_first_ + static_cast<std::size_t>(t)]);
   // Exact KEY fluents sit at the end of the key.
   std::size_t key_base = r.key_words - key_vars_.size();
   return from_bits(w[key_base + static_cast<std::size_t>(key_slot_[var.index()])]);
+}
+
+double StateRegistry::time_of(StateId id) const {
+  const Record& r = records_[id.index()];
+  return from_bits(pool_[r.offset + (tail_first_ ? r.key_words : 0)]);
 }
 
 std::size_t StateRegistry::pending_growth_bytes() const {

@@ -13,6 +13,12 @@
 // Records with equal keys are chained, so that the search can compare their
 // dominance fluents and path costs; the registry itself knows nothing of
 // costs.
+//
+// With a time shift (time_shift.h) the key leaves out the time, and holds
+// each shifted fluent x as x - rate * time (the rover's clock and next-tick
+// relative to now): states that differ only by when they happen share a key,
+// and the search compares their times. Time and the shifted fluents' exact
+// values go to the tail.
 #pragma once
 
 #include <cstdint>
@@ -32,7 +38,9 @@ class StateRegistry {
  public:
   // precision > 0 merges KEY fluents whose values fall into one cell of that
   // width (approximate: see the README on --precision).
-  StateRegistry(const core::Task& task, const VariableRoles& roles, double precision);
+  // shift_rate (by NumVarId, empty = no shift): see the header comment.
+  StateRegistry(const core::Task& task, const VariableRoles& roles, double precision,
+                const std::vector<double>& shift_rate = {});
 
   // Packs `s` into the registry's scratch buffer; the next calls refer to it.
   void pack(const core::State& s);
@@ -47,6 +55,7 @@ class StateRegistry {
   void unpack(StateId id, core::State& out) const;
   // The exact value of fluent `var` in record `id`.
   double value(StateId id, core::NumVarId var) const;
+  double time_of(StateId id) const;
 
   std::size_t size() const { return records_.size(); }
   // Bytes held by the pool, the record table and the hash slots.
@@ -70,6 +79,8 @@ class StateRegistry {
 
   const core::Task& task_;
   double precision_;
+  std::vector<double> shift_rate_;  // empty: time is in the key
+  std::size_t tail_first_ = 0;      // 1 when the tail starts with the time
   std::vector<std::int32_t> key_vars_;   // fluents in the key
   std::vector<std::int32_t> tail_vars_;  // fluents in the tail (exact)
   std::vector<std::int32_t> tail_slot_;  // by NumVarId: index into the tail, or -1

@@ -11,6 +11,7 @@
 #include "planner/mutex_groups.h"
 #include "planner/safe_levels.h"
 #include "planner/task_bounds.h"
+#include "planner/time_shift.h"
 #include "planner/variable_roles.h"
 #include "tests/planner/planner_test_util.h"
 
@@ -205,6 +206,46 @@ TEST(SafeLevels, TheRoverChargeIsSafeUnlessTheBatteryIsSmall) {
     EXPECT_DOUBLE_EQ(safe.deadline(), 60.0);
     core::State s0 = initial(task);
     EXPECT_EQ(safe.safe(charge, s0.values[charge], 0.0), expected) << problem;
+  }
+}
+
+TEST(TimeShift, OnForTheRoverWithClockAndNextTick) {
+  core::Task task = load_rover("rover-problem.pddl");
+  TimeShift shift = find_time_shift(task, analyse_variables(task, true), 3600.0);
+  ASSERT_TRUE(shift.enabled) << shift.why_not;
+  for (std::size_t x = 0; x < task.numvar_names.size(); ++x) {
+    const std::string& name = task.numvar_names[x];
+    EXPECT_EQ(shift.rate[x], name == "clock" || name == "next-tick" ? 1.0 : 0.0) << name;
+  }
+}
+
+TEST(TimeShift, OnForTheShuttle) {
+  core::Task task = ground_or_fail(shuttle("5"), kShuttleProblem);
+  TimeShift shift = find_time_shift(task, analyse_variables(task, true), 100.0);
+  EXPECT_TRUE(shift.enabled) << shift.why_not;
+}
+
+TEST(TimeShift, OffWhenWhenMatters) {
+  struct Change {
+    const char* what;
+    const char* from;
+    const char* to;
+  };
+  // Each edit makes the time at which something happens matter beyond
+  // "later is dearer": the shift must be off.
+  for (const Change& c : {
+           Change{"an event on the clock alone", "(>= (s) 3))", "(>= (clock) 3))"},
+           Change{"a precondition easier later", "(<= (clock) 14)", "(>= (clock) 1)"},
+           Change{"a rate falling with the clock", "(/ 3 (- 20 (clock)))", "(/ 3 (+ 20 (clock)))"},
+           Change{"an effect reading the clock", "(assign (tc) 0)", "(assign (tc) (clock))"},
+       }) {
+    std::string d = shuttle("5");
+    ASSERT_NE(d.find(c.from), std::string::npos) << c.what;
+    d.replace(d.find(c.from), std::string(c.from).size(), c.to);
+    core::Task task = ground_or_fail(d, kShuttleProblem);
+    TimeShift shift = find_time_shift(task, analyse_variables(task, true), 100.0);
+    EXPECT_FALSE(shift.enabled) << c.what;
+    EXPECT_FALSE(shift.why_not.empty()) << c.what;
   }
 }
 

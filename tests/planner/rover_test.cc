@@ -51,7 +51,9 @@ TEST(RoverShortTrip, BlindAndInformedSearchAgreeOnTheOptimum) {
   ASSERT_EQ(progress.status, SearchStatus::SOLVED);
   EXPECT_NEAR(trr.cost, blind.cost, 1e-6);
   EXPECT_NEAR(progress.cost, blind.cost, 1e-6);
-  EXPECT_LT(trr.stats.expanded * 5, blind.stats.expanded) << "the heuristic should prune";
+  // Blind search gains from the same dominance rules (time shift, safe
+  // levels), so the margin is smaller than it was: 364 against 1003 states.
+  EXPECT_LT(trr.stats.expanded * 2, blind.stats.expanded) << "the heuristic should prune";
 }
 
 TEST(RoverShortTrip, InlineEquationGivesTheSamePlanAndCost) {
