@@ -17,7 +17,8 @@
 #               (default 3); the table shows the median of the runs
 #   OUT=DIR     where plans, JSON statistics and logs go (default a temp dir)
 #   ONLY=REGEX  run only the problems whose file name matches REGEX
-#   PLANNER_FLAGS="..."  extra planner options (e.g. --heuristic progress)
+#   PLANNER_FLAGS="..."  extra planner options (e.g. --heuristic trr)
+#   MEMORY_MB=N  the planner's --memory-limit (default 16000)
 #
 # The scaling data also goes to OUT/scaling.csv; with gnuplot installed,
 # OUT/scaling.png plots search time and peak memory against journey length.
@@ -54,7 +55,7 @@ run_one() {
   local p=$1 tag=$2
   rm -f "$out/$tag.json" "$out/$tag.plan"
   # shellcheck disable=SC2086  # PLANNER_FLAGS is a list of words
-  timeout $((limit + 60)) "$planner" "$domain" "$p" ${PLANNER_FLAGS:-} --time-limit "$limit" --memory-limit 8000 \
+  timeout $((limit + 60)) "$planner" "$domain" "$p" ${PLANNER_FLAGS:-} --time-limit "$limit" --memory-limit "${MEMORY_MB:-16000}" \
     --json "$out/$tag.json" --plan-out "$out/$tag.plan" >"$out/$tag.out" 2>"$out/$tag.err"
   rc=$?
 }

@@ -121,6 +121,10 @@ int run(const RunOptions& opt, std::ostream& out, std::ostream& err) {
             if (shown++ == 3) break;
             err << "planner:   " << count << " successors cut: " << why << '\n';
           }
+          if (!so.wait_for_goal) {
+            err << "planner: the goal must hold at a happening, as VAL checks it; --wait-for-goal "
+                   "also accepts a goal that processes reach after the last action\n";
+          }
           code = EXIT_UNSOLVABLE;
         }
       }
