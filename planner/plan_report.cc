@@ -1,8 +1,11 @@
 #include "planner/plan_report.h"
 
+#include "planner/task_bounds.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <ostream>
 
 namespace pddl::planner {
@@ -76,19 +79,53 @@ PlanReport make_plan_report(const core::Task& task, const std::vector<core::Reso
       }
     }
   }
+  std::vector<std::size_t> shown;
+  const std::vector<double> clocks = clock_rates(task);
   for (std::size_t x = 0; x < task.numvar_names.size(); ++x) {
     double a = task.initial_values[x], b = r.final_state.values.empty() ? a : r.final_state.values[x];
     if (a != b) report.changes.push_back({task.numvar_names[x], a, b});
+    // A column for every fluent that moves at some point (the rover's v and
+    // a end where they started), except clock-like ones.
+    bool moves = a != b;
+    for (const auto& sample : collector.samples_) moves = moves || sample.state.values[x] != a;
+    if (moves && std::isnan(clocks[x])) {
+      shown.push_back(x);
+      report.columns.push_back(task.numvar_names[x]);
+    }
+  }
+  // Each row's values: the last sample at or before its end (the final
+  // state for the last row).
+  std::size_t next = 0;
+  const core::State* last = nullptr;
+  for (std::size_t k = 0; k < rows; ++k) {
+    const double end = static_cast<double>(k + 1) * step;
+    while (next < collector.samples_.size() && collector.samples_[next].time <= end + 1e-9) {
+      last = &collector.samples_[next++].state;
+    }
+    const core::State* at = k + 1 == rows && !r.final_state.values.empty() ? &r.final_state : last;
+    for (std::size_t x : shown) {
+      report.rows[k].values.push_back(at ? at->values[x] : std::numeric_limits<double>::quiet_NaN());
+    }
   }
   return report;
 }
 
 void print_plan_report(std::ostream& out, const PlanReport& report) {
   char buf[128];
-  out << "; step   rules\n";
+  out << "; step  ";
+  for (const std::string& c : report.columns) {
+    std::snprintf(buf, sizeof buf, " %11.11s", c.c_str());
+    out << buf;
+  }
+  out << "   rules (values at the end of the step)\n";
   for (const TimelineRow& row : report.rows) {
     std::snprintf(buf, sizeof buf, "; %6.2f ", row.start);
     out << buf;
+    for (double v : row.values) {
+      std::snprintf(buf, sizeof buf, " %11.3f", v);
+      out << buf;
+    }
+    out << "  ";
     for (std::size_t i = 0; i < row.rules.size(); ++i) out << (i ? ", " : " ") << row.rules[i];
     out << '\n';
   }

@@ -1,7 +1,10 @@
 // A plan as a person reads it, like Tables 2 and 3 of Della Penna et al.:
-// for each planning step, the rules that apply in it (the plan's actions,
-// the events that fired, the processes that ran), then a summary of how the
-// plan ends (duration, metric, how each fluent changed).
+// for each planning step, the value at its end of every fluent the plan
+// moves (the rover's course length d, speed, charge, cost; clock-like fluents
+// are left out, the step's time stands for them) and the rules that apply in
+// it (the plan's actions, the events that fired, the processes that ran),
+// then a summary of how the plan ends (duration, metric, how each fluent
+// changed).
 #pragma once
 
 #include <iosfwd>
@@ -16,10 +19,12 @@ namespace pddl::planner {
 
 struct TimelineRow {
   double start = 0.0;
+  std::vector<double> values;  // per PlanReport::columns, at the end of the row
   std::vector<std::string> rules;
 };
 
 struct PlanReport {
+  std::vector<std::string> columns;  // fluents shown per row
   std::vector<TimelineRow> rows;
   double duration = 0.0;
   double metric = 0.0;

@@ -5,9 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "core/load.h"
+#include "planner/plan_report.h"
 #include "planner/plan_writer.h"
 #include "planner/search.h"
 
@@ -86,5 +88,35 @@ TEST(RoverShortTrip, ThePlanHoldsInContinuousTime) {
   EXPECT_NEAR(d, 30.0, 1.0) << "at rest within tol of d-final";
 }
 
+TEST(RoverShortTrip, TheReportHasARowPerSecondWithTheMovingFluents) {
+  // Like the paper's Tables 2-3: per second the rules and the course
+  // length, speed, charge and cost at its end.
+  core::Task task = load("domains/rover-domain.pddl", kShort);
+  SearchResult r = solve(task, "progress");
+  ASSERT_EQ(r.status, SearchStatus::SOLVED);
+  core::SimOptions vo;
+  vo.ordering = core::Ordering::VAL;
+  PlanReport report = make_plan_report(task, to_resolved(schedule_for_val(task, r.plan, 0.001)), vo, 0.001, 1.0);
+  for (const char* col : {"d", "v", "a", "charge", "cost"}) {
+    EXPECT_NE(std::find(report.columns.begin(), report.columns.end(), col), report.columns.end()) << col;
+  }
+  EXPECT_EQ(std::find(report.columns.begin(), report.columns.end(), "clock"), report.columns.end());
+  ASSERT_EQ(report.rows.size(), static_cast<std::size_t>(std::ceil(report.duration - 1e-9)));
+  auto column = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(report.columns.begin(), report.columns.end(), name) -
+                                    report.columns.begin());
+  };
+  // Charge only falls and cost only grows, row by row; the rover ends at rest
+  // near 30 cm.
+  for (std::size_t k = 1; k < report.rows.size(); ++k) {
+    EXPECT_LE(report.rows[k].values[column("charge")], report.rows[k - 1].values[column("charge")]);
+    EXPECT_GE(report.rows[k].values[column("cost")], report.rows[k - 1].values[column("cost")]);
+  }
+  EXPECT_NEAR(report.rows.back().values[column("v")], 0.0, 1e-9);
+  EXPECT_NEAR(report.rows.back().values[column("cost")], report.metric, 1e-9);
+  EXPECT_FALSE(report.rows.front().rules.empty());
+}
+
 }  // namespace
+
 }  // namespace pddl::planner
