@@ -20,8 +20,9 @@
 #   PLANNER_FLAGS="..."  extra planner options (e.g. --heuristic trr)
 #   MEMORY_MB=N  the planner's --memory-limit (default 16000)
 #
-# The scaling data also goes to OUT/scaling.csv; with gnuplot installed,
-# OUT/scaling.png plots search time and peak memory against journey length.
+# The scaling data also goes to OUT/scaling.csv, and bench/scaling_svg.sh
+# plots it (search time and peak memory against journey length) as
+# OUT/scaling.svg.
 set -u
 limit=${1:-600}
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -138,20 +139,7 @@ printf '%-10s %-16s %-10s %9s %9s %10s\n' journey_m problem status search_s peak
 printf '%s\n' "${scaling[@]}" | sort -g | while read -r len name st s m e; do
   printf '%-10s %-16s %-10s %9s %9s %10s\n' "$len" "$name" "$st" "$s" "$m" "$e"
 done
-if command -v gnuplot >/dev/null; then
-  gnuplot <<EOF 2>/dev/null && echo "plot: $out/scaling.png"
-set terminal png size 800,500
-set output "$out/scaling.png"
-set datafile separator ","
-set key top left
-set xlabel "journey (m)"
-set ylabel "search time (s)"
-set y2label "peak memory (MB)"
-set y2tics
-plot "$out/scaling.csv" using 2:4 every ::1 with linespoints title "search time", \
-     "" using 2:5 every ::1 axes x1y2 with linespoints title "peak memory"
-EOF
-fi
+"$root/bench/scaling_svg.sh" "$out/scaling.csv" >"$out/scaling.svg" && echo "plot: $out/scaling.svg"
 
 echo
 echo "Machine: $(nproc) cores, $(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -1)," \
