@@ -1,5 +1,7 @@
 #include "planner/run.h"
 
+#include "planner/task_bounds.h"
+
 #include <cmath>
 #include <limits>
 #include <fstream>
@@ -96,8 +98,13 @@ int run(const RunOptions& opt, std::ostream& out, std::ostream& err) {
       err << "planner: unknown heuristic '" << hname << "' (auto, blind, trr, progress, goal-count)\n";
       return EXIT_USAGE;
     }
-    if (!opt.quiet) err << "[search] " << (opt.satisficing ? "greedy best-first" : "A*") << " with " << h->name()
-                        << ", dt " << so.dt << " s, horizon " << so.horizon << " s\n";
+    if (!opt.quiet) {
+      err << "[search] " << (opt.satisficing ? "greedy best-first" : "A*") << " with " << h->name()
+          << ", dt " << so.dt << " s, horizon " << so.horizon << " s; metric increments "
+          << (metric_increments_nonnegative(task, so.horizon) ? "proven non-negative"
+                                                               : "not proven non-negative, checked on every transition")
+          << "\n";
+    }
     SearchResult r = search(task, sim, *h, so);
     if (!opt.quiet) print_statistics(err, r, so.dt);
     nlohmann::json jr = statistics_json(r);

@@ -132,4 +132,54 @@ double goal_deadline(const core::Task& task, double horizon) {
   return deadline;
 }
 
+bool metric_increments_nonnegative(const core::Task& task, double horizon) {
+  if (!task.metric) return true;  // total time
+  const auto& code = task.metric->expr.code;
+  if (code.size() == 1 && code[0].op == Op::TIME) return task.metric->minimize;
+  if (code.size() != 1 || code[0].op != Op::VAR) return false;
+  const core::NumVarId m(code[0].index);
+  const double sign = task.metric->minimize ? 1.0 : -1.0;  // the searched quantity is sign * m
+  const std::size_t n = task.numvar_names.size();
+  std::vector<Interval> box = constraint_box(task);
+  const std::vector<double> rate = clock_rates(task);
+  const double deadline = goal_deadline(task, horizon);
+  for (std::size_t x = 0; x < n; ++x) {
+    if (std::isnan(rate[x]) || std::isnan(task.initial_values[x])) continue;
+    const double a = task.initial_values[x], b = a + rate[x] * deadline;
+    box[x] = intersect(box[x], {std::min(a, b), std::max(a, b)});
+  }
+  IntervalScratch scratch;
+  IntervalContext ctx{box, Interval{0.0, deadline}, Interval{0.0, horizon}, &task.externals};
+  auto nonnegative = [&](const core::NumExpr& e, double s) {
+    Interval v = evaluate_interval(e, ctx, scratch);
+    return s > 0 ? v.lo >= 0.0 : v.hi <= 0.0;
+  };
+  for (const auto& p : task.processes)
+    for (const auto& r : p.rates)
+      if (r.var == m && !nonnegative(r.rate, sign)) return false;
+  for (const auto& d : task.durative_actions)
+    for (const auto& r : d.continuous)
+      if (r.var == m && !nonnegative(r.rate, sign)) return false;
+  auto effects_ok = [&](const std::vector<core::EffectSet>& sets) {
+    for (const auto& es : sets) {
+      for (const auto& ne : es.numeric) {
+        if (ne.var != m) continue;
+        if (ne.op == core::AssignOp::INCREASE && nonnegative(ne.value, sign)) continue;
+        if (ne.op == core::AssignOp::DECREASE && nonnegative(ne.value, -sign)) continue;
+        return false;
+      }
+    }
+    return true;
+  };
+  for (const auto& a : task.actions)
+    if (!effects_ok(a.effects)) return false;
+  for (const auto& e : task.events)
+    if (!effects_ok(e.effects)) return false;
+  for (const auto& d : task.durative_actions)
+    if (!effects_ok(d.start_effects) || !effects_ok(d.end_effects)) return false;
+  for (const auto& te : task.timed_effects)
+    if (!effects_ok({te.effect})) return false;
+  return true;
+}
+
 }  // namespace pddl::planner

@@ -26,4 +26,16 @@ std::vector<double> clock_rates(const core::Task& task);
 // as the rover's arrive requires clock <= t-max.
 double goal_deadline(const core::Task& task, double horizon);
 
+// Can the metric the search minimises (the metric, negated when maximised;
+// total time without one) never decrease along a transition? Proven when it
+// is total-time, or an accumulator fluent whose every process and durative
+// rate is >= 0 (interval evaluation over the constraint box, with the
+// clock-like fluents between their initial value and the goal deadline)
+// and whose every discrete effect is an increase by an amount >= 0 (signs
+// swapped when maximising). The clock range makes this a statement about
+// every transition before the goal deadline, which covers every path to a
+// goal: what A* needs. False means "not proven": the search then relies on
+// its check of every increment (which it makes either way).
+bool metric_increments_nonnegative(const core::Task& task, double horizon);
+
 }  // namespace pddl::planner

@@ -249,5 +249,19 @@ TEST(TimeShift, OffWhenWhenMatters) {
   }
 }
 
+TEST(MetricIncrements, ProvenNonNegativeForTheRoverAndTheShuttle) {
+  EXPECT_TRUE(metric_increments_nonnegative(load_rover("rover-problem.pddl"), 3600.0));
+  EXPECT_TRUE(metric_increments_nonnegative(ground_or_fail(shuttle("5"), kShuttleProblem), 100.0));
+}
+
+TEST(MetricIncrements, NotProvenWhenAnEffectOrARateCanLowerTheMetric) {
+  for (auto [from, to] : {std::pair{"(assign (tc) 0)", "(assign (tc) 0) (decrease (energy) 1)"},
+                          std::pair{"(/ 3 (- 20 (clock)))", "(- 3 (clock))"}}) {
+    std::string d = shuttle("5");
+    d.replace(d.find(from), std::string(from).size(), to);
+    EXPECT_FALSE(metric_increments_nonnegative(ground_or_fail(d, kShuttleProblem), 100.0)) << to;
+  }
+}
+
 }  // namespace
 }  // namespace pddl::planner::testing
