@@ -26,6 +26,8 @@ int main(int argc, char** argv) {
   app.add_option("--precision", opt.search.precision,
                  "merge states whose fluents agree on this grid (approximate; 0 = exact)")->check(CLI::NonNegativeNumber);
   app.add_flag("--no-dominance", opt.no_dominance, "compare every fluent exactly in duplicate detection");
+  app.add_flag("--hash-compaction", opt.search.hash_compaction,
+               "store only a 64-bit signature of each state's key (less memory; the chance of a wrong prune is reported)");
   app.add_option("--time-limit", opt.search.time_limit, "seconds of search")->check(CLI::PositiveNumber);
   app.add_option("--memory-limit", opt.search.memory_limit_mb, "MB of resident memory");
   app.add_option("--plan-out", opt.plan_out, "write the plan to FILE as well as to stdout");

@@ -26,6 +26,10 @@ void print_statistics(std::ostream& err, const SearchResult& r, double dt) {
       << s.stored_states << ", dominated " << s.dominated << ", dead ends " << s.dead_ends << "\n";
   err << "[search] " << s.search_seconds << " s, peak memory " << s.peak_rss_kb / 1024 << " MB, "
       << "registry " << s.registry_bytes / 1024 << " KB\n";
+  if (s.omission_probability > 0.0) {
+    err << "[search] hash compaction: the chance that two different states were merged is at most "
+        << s.omission_probability << "; the optimality claim holds only if none were\n";
+  }
   err << "[search] time-shift dominance: "
       << (s.time_shift ? std::string("on") : "off (" + s.time_shift_off + ")") << "\n";
   if (r.negative_increments) {
@@ -42,7 +46,7 @@ nlohmann::json statistics_json(const SearchResult& r) {
                       {"dominated", s.dominated},            {"dead_ends", s.dead_ends},
                       {"search_seconds", s.search_seconds},  {"peak_rss_kb", s.peak_rss_kb},
                       {"registry_bytes", s.registry_bytes},  {"negative_increments", r.negative_increments},
-                      {"time_shift", s.time_shift}};
+                      {"time_shift", s.time_shift},          {"omission_probability", s.omission_probability}};
   if (r.status == SearchStatus::SOLVED) {
     j["cost"] = r.cost;
     j["metric"] = r.metric;

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <queue>
 #include <sstream>
+#include <unordered_map>
 
 #include "planner/safe_levels.h"
 #include "planner/state_registry.h"
@@ -47,10 +48,13 @@ std::size_t current_rss_kb() {
 struct NodeInfo {
   double g = 0.0;
   double h = 0.0;
+  double time = 0.0;  // of the state: plans are read off these, not the registry
   std::int32_t parent = -1;
   Label label;
   bool closed = false;
-  bool dead = false;  // superseded by a state that dominates it
+  bool dead = false;       // superseded by a state that dominates it
+  bool fired_now = false;  // events fired at this instant before the state
+  bool ends_now = false;   // the step into it ended a durative action exactly now
 };
 
 struct OpenEntry {
@@ -76,7 +80,8 @@ class Search {
         roles_(analyse_variables(task, o.dominance)),
         safe_(task, roles_, o.horizon),
         shift_(o.dominance ? find_time_shift(task, roles_, o.horizon) : TimeShift{false, {}, "--no-dominance"}),
-        registry_(task, roles_, o.precision, shift_.enabled ? shift_.rate : std::vector<double>{}),
+        registry_(task, roles_, o.precision, shift_.enabled ? shift_.rate : std::vector<double>{},
+                  o.hash_compaction),
         successors_(task, sim, o.dt, o.horizon) {}
 
   SearchResult run();
@@ -84,10 +89,10 @@ class Search {
  private:
   double path_metric(const core::State& s) const;
   bool dominates(std::int32_t stored, double g, const core::State& s) const;
-  bool goal_at_a_happening(std::int32_t id, const core::State& s);
-  void consider(std::int32_t parent, const Label& label, const core::State& s);
+  bool goal_at_a_happening(std::int32_t id) const;
+  void consider(std::int32_t parent, const Label& label, const core::State& s, bool ends_now);
   bool out_of_budget(SearchResult& result);
-  void extract(std::int32_t goal, SearchResult& result);
+  void extract(std::int32_t goal, const core::State& goal_state, SearchResult& result);
   void report_progress(bool force);
 
   const core::Task& task_;
@@ -102,6 +107,9 @@ class Search {
   PruneCounter prunes_;
 
   std::vector<NodeInfo> nodes_;
+  // With hash compaction: the whole packed state of every node not yet
+  // expanded (the registry keeps only signatures).
+  std::unordered_map<std::int32_t, std::pair<std::vector<std::uint64_t>, std::uint32_t>> full_;
   std::priority_queue<OpenEntry, std::vector<OpenEntry>, OpenCompare> open_;
   std::uint64_t seq_ = 0;
   double metric0_ = 0.0;
@@ -158,18 +166,13 @@ bool Search::dominates(std::int32_t stored, double g, const core::State& s) cons
 
 // Is `s` (record id) reached by a happening VAL would see as the plan's last:
 // the root, a snap, or time passing that ends a durative action exactly now?
-bool Search::goal_at_a_happening(std::int32_t id, const core::State& s) {
+bool Search::goal_at_a_happening(std::int32_t id) const {
   const NodeInfo& node = nodes_[static_cast<std::size_t>(id)];
   if (options_.wait_for_goal || node.parent < 0 || node.label.kind == Label::Kind::SNAP) return true;
-  core::State parent;
-  registry_.unpack(StateId(node.parent), parent);
-  for (const core::RunningAction& r : parent.running) {
-    if (std::fabs(r.end() - s.time) <= 1e-9) return true;
-  }
-  return false;
+  return node.ends_now;
 }
 
-void Search::consider(std::int32_t parent, const Label& label, const core::State& s) {
+void Search::consider(std::int32_t parent, const Label& label, const core::State& s, bool ends_now) {
   ++stats_.generated;
   double g = path_metric(s) - metric0_;
   if (parent >= 0 && g < parent_g_ - 1e-9) negative_ = true;
@@ -189,14 +192,15 @@ void Search::consider(std::int32_t parent, const Label& label, const core::State
       return;
     }
   }
+  if (registry_.compact()) full_[static_cast<std::int32_t>(registry_.size())] = {registry_.full_words(), registry_.full_key_words()};
   StateId id = registry_.insert_packed();
-  nodes_.push_back({g, h, parent, label, false, false});
+  nodes_.push_back({g, h, s.time, parent, label, false, false, !s.fired_now.empty(), ends_now});
   // States this one dominates will not be expanded (again).
   for (StateId r = registry_.next_same_key(id); r.valid(); r = registry_.next_same_key(r)) {
     NodeInfo& other = nodes_[r.index()];
     if (other.dead || other.g < g) continue;
     core::State tmp;
-    registry_.unpack(r, tmp);
+    registry_.unpack_tail(r, tmp);
     if (dominates(id.value(), other.g, tmp)) other.dead = true;
   }
   bool greedy = options_.mode == SearchMode::SATISFICING;
@@ -234,25 +238,19 @@ void Search::report_progress(bool force) {
   options_.progress(line.str());
 }
 
-void Search::extract(std::int32_t goal, SearchResult& result) {
+void Search::extract(std::int32_t goal, const core::State& goal_state, SearchResult& result) {
   std::vector<std::int32_t> path;
   for (std::int32_t n = goal; n >= 0; n = nodes_[static_cast<std::size_t>(n)].parent) {
     path.push_back(n);
   }
   std::reverse(path.begin(), path.end());
-  core::State parent_state;
   for (std::size_t i = 1; i < path.size(); ++i) {
     const NodeInfo& node = nodes_[static_cast<std::size_t>(path[i])];
     if (node.label.kind != Label::Kind::SNAP) continue;
-    std::int32_t parent = path[i - 1];
-    registry_.unpack(StateId(parent), parent_state);
-    const NodeInfo& pnode = nodes_[static_cast<std::size_t>(parent)];
+    const NodeInfo& pnode = nodes_[static_cast<std::size_t>(path[i - 1])];
     bool first_at_instant = pnode.label.kind != Label::Kind::SNAP;
-    result.plan.push_back({parent_state.time, node.label.snap,
-                           first_at_instant && !parent_state.fired_now.empty()});
+    result.plan.push_back({pnode.time, node.label.snap, first_at_instant && pnode.fired_now});
   }
-  core::State goal_state;
-  registry_.unpack(StateId(goal), goal_state);
   result.end_time = goal_state.time;
   result.cost = nodes_[static_cast<std::size_t>(goal)].g;
   result.metric = task_.metric ? sim_.metric_value(goal_state) : goal_state.time;
@@ -269,9 +267,10 @@ SearchResult Search::run() {
     return result;
   }
   metric0_ = path_metric(s0);
-  consider(-1, Label{}, s0);
+  consider(-1, Label{}, s0, false);
 
   std::int32_t best_goal = -1;
+  core::State best_goal_state;
   double best_g = std::numeric_limits<double>::infinity();
   core::State s;
   result.status = SearchStatus::UNSOLVABLE;
@@ -282,15 +281,23 @@ SearchResult Search::run() {
     NodeInfo& node = nodes_[static_cast<std::size_t>(top.id)];
     if (node.closed || node.dead) {
       ++stats_.reopened_stale;
+      if (registry_.compact()) full_.erase(top.id);
       continue;
     }
     node.closed = true;
     stats_.last_f = top.primary;
-    registry_.unpack(StateId(top.id), s);
-    if (sim_.goal_holds(s) && goal_at_a_happening(top.id, s)) {
+    if (registry_.compact()) {
+      auto it = full_.find(top.id);
+      registry_.unpack_words(it->second.first, it->second.second, s);
+      full_.erase(it);
+    } else {
+      registry_.unpack(StateId(top.id), s);
+    }
+    if (sim_.goal_holds(s) && goal_at_a_happening(top.id)) {
       if (node.g < best_g) {
         best_g = node.g;
         best_goal = top.id;
+        best_goal_state = s;
       }
       // With non-negative increments the first goal popped is optimal (A*)
       // or good enough (greedy). Otherwise keep going: branch and bound.
@@ -305,11 +312,14 @@ SearchResult Search::run() {
     parent_g_ = node.g;
     std::int32_t parent = top.id;
     successors_.generate(s, prunes_, [&](const Label& label, const core::State& succ) {
-      consider(parent, label, succ);
+      // Did this step end a durative action exactly now (a happening VAL sees)?
+      bool ends_now = false;
+      for (const core::RunningAction& r : s.running) ends_now = ends_now || std::fabs(r.end() - succ.time) <= 1e-9;
+      consider(parent, label, succ, ends_now);
     });
   }
   if (best_goal >= 0 && (!stopped || negative_)) {
-    extract(best_goal, result);
+    extract(best_goal, best_goal_state, result);
     result.status = SearchStatus::SOLVED;
     result.optimal = options_.mode == SearchMode::OPTIMAL && heuristic_.admissible() &&
                      !stopped && options_.precision == 0.0;
@@ -321,6 +331,7 @@ SearchResult Search::run() {
   stats_.search_seconds = elapsed();
   stats_.peak_rss_kb = peak_rss_kb();
   stats_.prune_reasons = prunes_.reasons();
+  stats_.omission_probability = registry_.omission_probability();
   stats_.time_shift = shift_.enabled;
   stats_.time_shift_off = shift_.why_not;
   result.stats = stats_;

@@ -40,6 +40,9 @@ struct SearchOptions {
   // (ENHSP's @PlanEND reading); the plan then holds only with `validate
   // --end-time`.
   bool wait_for_goal = false;
+  // Keep only a 64-bit signature of each stored state's key (state_registry.h):
+  // less memory, and a reported chance of wrongly pruning a state.
+  bool hash_compaction = false;
   std::function<void(const std::string&)> progress;  // nullptr = quiet
 };
 
@@ -73,6 +76,7 @@ struct SearchStatistics {
   double last_f = 0.0;
   std::vector<std::pair<std::int64_t, std::string>> prune_reasons;
   // Time-shift dominance (time_shift.h): on, or why it is off.
+  double omission_probability = 0.0;  // hash compaction's collision bound
   bool time_shift = false;
   std::string time_shift_off;
 };

@@ -23,9 +23,9 @@ double from_bits(std::uint64_t w) { return std::bit_cast<double>(w); }
 }  // namespace
 
 StateRegistry::StateRegistry(const core::Task& task, const VariableRoles& roles, double precision,
-                             const std::vector<double>& shift_rate)
-    : task_(task), precision_(precision), shift_rate_(shift_rate) {
-  tail_first_ = shift_rate_.empty() ? 0 : 1;
+                             const std::vector<double>& shift_rate, bool compact)
+    : task_(task), precision_(precision), compact_(compact), shift_rate_(shift_rate) {
+  tail_first_ = shift_rate_.empty() && !compact_ ? 0 : 1;
   std::size_t n = task.numvar_names.size();
   tail_slot_.assign(n, -1);
   key_slot_.assign(n, -1);
@@ -74,7 +74,7 @@ void StateRegistry::pack(const core::State& s) {
     }
   }
   scratch_key_words_ = static_cast<std::uint32_t>(scratch_.size());
-  if (shift) scratch_.push_back(canonical_bits(s.time));
+  if (tail_first_) scratch_.push_back(canonical_bits(s.time));
   for (std::int32_t x : tail_vars_) {
     scratch_.push_back(canonical_bits(s.values[static_cast<std::size_t>(x)]));
   }
@@ -82,6 +82,7 @@ void StateRegistry::pack(const core::State& s) {
 }
 
 bool StateRegistry::key_equal(const Record& r, std::span<const std::uint64_t> key) const {
+  if (compact_) return true;  // the signatures (hashes) matched: taken as equal
   return r.key_words == key.size() &&
          std::memcmp(pool_.data() + r.offset, key.data(), key.size_bytes()) == 0;
 }
@@ -127,7 +128,14 @@ StateId StateRegistry::insert_packed() {
   r.key_words = scratch_key_words_;
   r.total_words = static_cast<std::uint32_t>(scratch_.size());
   r.next_same_key = slots_[slot];  // the new record heads the chain
-  pool_.insert(pool_.end(), scratch_.begin(), scratch_.end());
+  if (compact_) {
+    r.key_words = 1;
+    r.total_words = static_cast<std::uint32_t>(1 + scratch_.size() - scratch_key_words_);
+    pool_.push_back(scratch_hash_);
+    pool_.insert(pool_.end(), scratch_.begin() + scratch_key_words_, scratch_.end());
+  } else {
+    pool_.insert(pool_.end(), scratch_.begin(), scratch_.end());
+  }
   auto id = static_cast<std::int32_t>(records_.size());
   records_.push_back(r);
   slots_[slot] = id;
@@ -136,8 +144,39 @@ StateId StateRegistry::insert_packed() {
 
 void StateRegistry::unpack(StateId id, core::State& out) const {
   const Record& r = records_[id.index()];
+  unpack_from(pool_.data() + r.offset, r.key_words, out);
+}
+
+void StateRegistry::unpack_words(const std::vector<std::uint64_t>& w, std::uint32_t key_words,
+                                 core::State& out) const {
+  unpack_from(w.data(), key_words, out);
+}
+
+void StateRegistry::unpack_tail(StateId id, core::State& out) const {
+  if (!compact_) {
+    unpack(id, out);
+    return;
+  }
+  const Record& r = records_[id.index()];
   const std::uint64_t* w = pool_.data() + r.offset;
-  out.time = from_bits(w[tail_first_ ? r.key_words : 0]);
+  out.time = from_bits(w[r.key_words]);
+  out.atoms.clear();
+  out.running.clear();
+  out.fired_now.clear();
+  out.values.assign(task_.numvar_names.size(), std::numeric_limits<double>::quiet_NaN());
+  for (std::size_t x = 0; x < out.values.size(); ++x) {
+    if (tail_slot_[x] >= 0) out.values[x] = from_bits(w[r.key_words + 1 + static_cast<std::size_t>(tail_slot_[x])]);
+  }
+}
+
+double StateRegistry::omission_probability() const {
+  if (!compact_) return 0.0;
+  const double n = static_cast<double>(records_.size());
+  return std::min(1.0, n * (n - 1.0) / std::ldexp(1.0, 65));
+}
+
+void StateRegistry::unpack_from(const std::uint64_t* w, std::size_t key_words, core::State& out) const {
+  out.time = from_bits(w[tail_first_ ? key_words : 0]);
   out.next_timed_effect = static_cast<std::uint32_t>(w[1] & 0xffffffffULL);
   std::size_t nrunning = w[1] >> 32;
   std::size_t nfired = w[2];
@@ -159,7 +198,7 @@ void StateRegistry::unpack(StateId id, core::State& out) const {
   }
   out.values.resize(task_.numvar_names.size());
   std::size_t key_base = pos;
-  std::size_t tail_base = r.key_words + tail_first_;
+  std::size_t tail_base = key_words + tail_first_;
   for (std::size_t x = 0; x < out.values.size(); ++x) {
     if (tail_slot_[x] >= 0) {
       out.values[x] = from_bits(w[tail_base + static_cast<std::size_t>(tail_slot_[x])]);

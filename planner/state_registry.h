@@ -19,6 +19,14 @@
 // relative to now): states that differ only by when they happen share a key,
 // and the search compares their times. Time and the shifted fluents' exact
 // values go to the tail.
+//
+// With hash compaction a record keeps only the key's 64-bit XXH3 signature
+// and the tail (time first): two states whose keys have the same signature
+// are taken for the same key, which can wrongly prune a state (an
+// omission). With n records the chance of any such collision is at most
+// n (n - 1) / 2^65. A compacted record cannot be unpacked whole; the search
+// keeps full copies of the states it has yet to expand (full_words) and
+// reads stored records only through the tail (unpack_tail).
 #pragma once
 
 #include <cstdint>
@@ -40,7 +48,7 @@ class StateRegistry {
   // width (approximate: see the README on --precision).
   // shift_rate (by NumVarId, empty = no shift): see the header comment.
   StateRegistry(const core::Task& task, const VariableRoles& roles, double precision,
-                const std::vector<double>& shift_rate = {});
+                const std::vector<double>& shift_rate = {}, bool compact = false);
 
   // Packs `s` into the registry's scratch buffer; the next calls refer to it.
   void pack(const core::State& s);
@@ -52,7 +60,19 @@ class StateRegistry {
 
   StateId next_same_key(StateId id) const { return StateId(records_[id.index()].next_same_key); }
 
+  // Not for compacted records (see above).
   void unpack(StateId id, core::State& out) const;
+  // Time and the tail fluents (dominance, metric, shifted) of a record; the
+  // other fluents are NaN and the atoms are left empty when compacted.
+  void unpack_tail(StateId id, core::State& out) const;
+  // The packed scratch state, whole, and a state from such words.
+  std::vector<std::uint64_t> full_words() const { return scratch_; }
+  std::uint32_t full_key_words() const { return scratch_key_words_; }
+  void unpack_words(const std::vector<std::uint64_t>& w, std::uint32_t key_words, core::State& out) const;
+  bool compact() const { return compact_; }
+  // Upper bound on the probability that hash compaction merged two
+  // different keys so far (0 without compaction).
+  double omission_probability() const;
   // The exact value of fluent `var` in record `id`.
   double value(StateId id, core::NumVarId var) const;
   double time_of(StateId id) const;
@@ -74,11 +94,13 @@ class StateRegistry {
   };
 
   bool key_equal(const Record& r, std::span<const std::uint64_t> key) const;
+  void unpack_from(const std::uint64_t* w, std::size_t key_words, core::State& out) const;
   std::size_t slot_of(std::uint64_t hash, std::span<const std::uint64_t> key) const;
   void grow();
 
   const core::Task& task_;
   double precision_;
+  bool compact_ = false;
   std::vector<double> shift_rate_;  // empty: time is in the key
   std::size_t tail_first_ = 0;      // 1 when the tail starts with the time
   std::vector<std::int32_t> key_vars_;   // fluents in the key

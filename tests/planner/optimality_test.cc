@@ -177,6 +177,24 @@ TEST_P(Optimality, AStarMatchesExhaustiveEnumeration) {
   }
 }
 
+TEST_P(Optimality, HashCompactionFindsTheSameOptimumAndReportsItsRisk) {
+  const Case& c = GetParam();
+  core::Task task = ground_or_fail(c.domain, c.problem);
+  const double optimum = Enumerator(task, 1.0, c.horizon, 3).solve();
+  for (bool dominance : {true, false}) {
+    SearchResult full = astar(task, "progress", 1.0, c.horizon, dominance, false);
+    SearchResult compact = astar(task, "progress", 1.0, c.horizon, dominance, true);
+    ASSERT_EQ(compact.status, SearchStatus::SOLVED);
+    EXPECT_NEAR(compact.cost, optimum, 1e-6) << c.name;
+    // Same search, state for state: only the storage differs.
+    EXPECT_EQ(compact.stats.expanded, full.stats.expanded) << c.name;
+    EXPECT_EQ(compact.plan.size(), full.plan.size()) << c.name;
+    EXPECT_GT(compact.stats.omission_probability, 0.0);
+    EXPECT_LT(compact.stats.omission_probability, 1e-12);
+    EXPECT_EQ(full.stats.omission_probability, 0.0);
+  }
+}
+
 TEST_P(Optimality, AdmissibleHeuristicsNeverOverestimate) {
   const Case& c = GetParam();
   core::Task task = ground_or_fail(c.domain, c.problem);

@@ -115,7 +115,7 @@ class Enumerator {
 };
 
 inline SearchResult astar(const core::Task& task, const std::string& heuristic, double dt,
-                          double horizon, bool dominance = true) {
+                          double horizon, bool dominance = true, bool hash_compaction = false) {
   core::Simulator sim(task);
   HeuristicOptions ho{dt, horizon, true};
   auto h = make_heuristic(heuristic, task, ho);
@@ -123,6 +123,7 @@ inline SearchResult astar(const core::Task& task, const std::string& heuristic, 
   so.dt = dt;
   so.horizon = horizon;
   so.dominance = dominance;
+  so.hash_compaction = hash_compaction;
   return search(task, sim, *h, so);
 }
 
