@@ -14,52 +14,10 @@
 #include "planner/time_shift.h"
 #include "planner/variable_roles.h"
 #include "tests/planner/planner_test_util.h"
+#include "tests/planner/shuttle.h"
 
 namespace pddl::planner::testing {
 namespace {
-
-// As in optimality_test.cc: 3 m since the last cooling force 2 s of cooling.
-const char* kShuttle = R"(
-(define (domain shuttle)
-  (:requirements :fluents :processes :events :negative-preconditions)
-  (:predicates (moving) (cooling) (parked) (done))
-  (:functions (x) (s) (v) (tc) (clock) (battery) (energy))
-  (:constraint range :parameters ()
-    :condition (and (>= (v) 0) (<= (v) 2) (<= (s) 4) (>= (battery) 0)))
-  (:action go :parameters () :precondition (and (parked) (not (done)))
-    :effect (and (not (parked)) (moving)))
-  (:action faster :parameters () :precondition (and (moving) (< (v) 2)) :effect (increase (v) 1))
-  (:action slower :parameters () :precondition (and (moving) (> (v) 0)) :effect (decrease (v) 1))
-  (:action finish :parameters ()
-    :precondition (and (moving) (= (v) 0) (>= (x) GOAL) (<= (clock) 14))
-    :effect (and (done) (not (moving)) (parked)))
-  (:process time :parameters () :precondition () :effect (increase (clock) (* #t 1)))
-  (:process move :parameters () :precondition (moving)
-    :effect (and (increase (x) (* #t (v))) (increase (s) (* #t (v)))
-                 (decrease (battery) (* #t (v)))
-                 (increase (energy) (* #t (/ (+ 1 (* (v) (v))) (- 20 (clock)))))))
-  (:process cool :parameters () :precondition (cooling)
-    :effect (and (increase (tc) (* #t 1)) (increase (energy) (* #t (/ 3 (- 20 (clock)))))))
-  (:event overheat :parameters () :precondition (and (moving) (>= (s) 3))
-    :effect (and (not (moving)) (cooling) (assign (v) 0) (assign (tc) 0)))
-  (:event cooled :parameters () :precondition (and (cooling) (>= (tc) 2))
-    :effect (and (not (cooling)) (moving) COOLED)))
-)";
-
-const char* kShuttleProblem = R"(
-(define (problem five) (:domain shuttle)
-  (:init (parked) (= (x) 0) (= (s) 0) (= (v) 0) (= (tc) 0) (= (clock) 0)
-         (= (battery) 20) (= (energy) 0))
-  (:goal (done))
-  (:metric minimize (energy)))
-)";
-
-std::string shuttle(const std::string& goal, const std::string& cooled = "(assign (s) 0)") {
-  std::string d = kShuttle;
-  d.replace(d.find("GOAL"), 4, goal);
-  d.replace(d.find("COOLED"), 6, cooled);
-  return d;
-}
 
 std::size_t action_index(const core::Task& task, const std::string& name) {
   for (std::size_t a = 0; a < task.actions.size(); ++a)
@@ -142,7 +100,7 @@ TEST(DwellLandmark, CountsEveryResetALongJourneyNeeds) {
 
 TEST(DwellLandmark, NotFoundWhenAResetIsNotAConstantAssignment) {
   for (const char* cooled : {"(decrease (s) 3)", "(assign (s) (- (s) 3))"}) {
-    core::Task task = ground_or_fail(shuttle("5", cooled), kShuttleProblem);
+    core::Task task = ground_or_fail(shuttle("5", "14", cooled), kShuttleProblem);
     EXPECT_FALSE(landmark(task, "finish", "moving").has_value()) << cooled;
   }
 }

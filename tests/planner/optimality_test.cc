@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/planner/planner_test_util.h"
+#include "tests/planner/shuttle.h"
 
 namespace pddl::planner::testing {
 namespace {
@@ -102,45 +103,8 @@ const char* kGearsProblem = R"(
   (:metric minimize (energy)))
 )";
 
-// A small rover: moving 3 m since the last cooling forces a stop and 2 s of
-// cooling before the 4 m can be finished (a dwell landmark: see
-// planner/dwell_landmark.h); the energy rate
-// grows with the clock, the battery is a dominance fluent that becomes safe
-// (planner/safe_levels.h) as the deadline nears.
-const char* kShuttleDomain = R"(
-(define (domain shuttle)
-  (:requirements :fluents :processes :events :negative-preconditions)
-  (:predicates (moving) (cooling) (parked) (done))
-  (:functions (x) (s) (v) (tc) (clock) (battery) (energy))
-  (:constraint range :parameters ()
-    :condition (and (>= (v) 0) (<= (v) 2) (<= (s) 4) (>= (battery) 0)))
-  (:action go :parameters () :precondition (and (parked) (not (done)))
-    :effect (and (not (parked)) (moving)))
-  (:action faster :parameters () :precondition (and (moving) (< (v) 2)) :effect (increase (v) 1))
-  (:action slower :parameters () :precondition (and (moving) (> (v) 0)) :effect (decrease (v) 1))
-  (:action finish :parameters ()
-    :precondition (and (moving) (= (v) 0) (>= (x) 4) (<= (clock) 10))
-    :effect (and (done) (not (moving)) (parked)))
-  (:process time :parameters () :precondition () :effect (increase (clock) (* #t 1)))
-  (:process move :parameters () :precondition (moving)
-    :effect (and (increase (x) (* #t (v))) (increase (s) (* #t (v)))
-                 (decrease (battery) (* #t (v)))
-                 (increase (energy) (* #t (/ (+ 1 (* (v) (v))) (- 20 (clock)))))))
-  (:process cool :parameters () :precondition (cooling)
-    :effect (and (increase (tc) (* #t 1)) (increase (energy) (* #t (/ 3 (- 20 (clock)))))))
-  (:event overheat :parameters () :precondition (and (moving) (>= (s) 3))
-    :effect (and (not (moving)) (cooling) (assign (v) 0) (assign (tc) 0)))
-  (:event cooled :parameters () :precondition (and (cooling) (>= (tc) 2))
-    :effect (and (not (cooling)) (moving) (assign (s) 0))))
-)";
-
-const char* kShuttleProblem = R"(
-(define (problem five) (:domain shuttle)
-  (:init (parked) (= (x) 0) (= (s) 0) (= (v) 0) (= (tc) 0) (= (clock) 0)
-         (= (battery) 20) (= (energy) 0))
-  (:goal (done))
-  (:metric minimize (energy)))
-)";
+// The shuttle of shuttle.h with 4 m to go by t = 10 (small enough to enumerate).
+const std::string kShuttle4m = shuttle("4", "10");
 
 std::string describe_state(const core::Task& task, const core::State& s) {
   std::string out;
@@ -218,7 +182,7 @@ INSTANTIATE_TEST_SUITE_P(Metrics, Optimality,
                                            Case{"total-cost-short", kDeliverDomain, kDeliverProblem, 4.0},
                                            Case{"accumulated", kDriveDomain, kDriveProblem, 12.0},
                                            Case{"gears", kGearsDomain, kGearsProblem, 12.0},
-                                           Case{"dwell", kShuttleDomain, kShuttleProblem, 10.0}),
+                                           Case{"dwell", kShuttle4m.c_str(), kShuttleProblem, 10.0}),
                          [](const auto& info) {
                            std::string n = info.param.name;
                            for (char& ch : n) if (ch == '-') ch = '_';
