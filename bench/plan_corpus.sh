@@ -24,20 +24,14 @@
 # re-encodings with an explicit clock: the planner discretises time itself).
 # Problem files that SOURCE.md flags as truncated are skipped.
 set -u
+# shellcheck source=bench/tools.sh
+source "$(dirname "$0")/tools.sh"
 limit=${1:-60}
-root=$(cd "$(dirname "$0")/.." && pwd)
-build=${BUILD:-$root/build-bench}
-[ -x "$build/planner/planner" ] || build=$root/build
-planner=$build/planner/planner
-validate=$build/validator/validate
 corpus=${CORPUS:-$root/../shared/benchmarks}
 per_folder=${PER_FOLDER:-1}
 only=${ONLY:-.}
 out=${OUT:-$(mktemp -d /tmp/plan_corpus.XXXXXX)}
 mkdir -p "$out"
-for x in "$planner" "$validate"; do
-  [ -x "$x" ] || { echo "missing $x (build targets planner validate rover_power)" >&2; exit 2; }
-done
 [ -d "$corpus" ] || { echo "no corpus at $corpus" >&2; exit 2; }
 
 # label  folder  domain  problem-glob (relative to the folder)

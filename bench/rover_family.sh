@@ -24,19 +24,13 @@
 # plots it (search time and peak memory against journey length) as
 # OUT/scaling.svg.
 set -u
+# shellcheck source=bench/tools.sh
+source "$(dirname "$0")/tools.sh"
 limit=${1:-600}
-root=$(cd "$(dirname "$0")/.." && pwd)
-build=${BUILD:-$root/build-bench}
-[ -x "$build/planner/planner" ] || build=$root/build
-planner=$build/planner/planner
-validate=$build/validator/validate
 runs=${RUNS:-3}
 only=${ONLY:-.}
 out=${OUT:-$(mktemp -d /tmp/rover_family.XXXXXX)}
 mkdir -p "$out"
-for x in "$planner" "$validate"; do
-  [ -x "$x" ] || { echo "missing $x (build targets planner validate rover_power)" >&2; exit 2; }
-done
 domain=$root/domains/rover-domain.pddl
 
 status_name() {

@@ -293,11 +293,15 @@ std::optional<NumExpr> Compiler::rate(const ast::Expr& e, const Binding& b,
       if (has_t[i]) {
         auto r = rate(e.args[i], b, where);
         if (!r) return std::nullopt;
+        // #t itself leaves a factor 1: not multiplied into every evaluation
+        // of the rate (1 * x is x exactly, so no value changes).
+        if (r->is_constant() && r->code[0].value == 1.0) continue;
         factors.push_back(std::move(*r));
       } else {
         factors.push_back(num(e.args[i], b));
       }
     }
+    if (factors.empty()) return constant(1.0);
     NumExpr acc = std::move(factors[0]);
     for (std::size_t i = 1; i < factors.size(); ++i) {
       std::vector<NumExpr> pair;

@@ -17,7 +17,6 @@ using core::NumVarId;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-bool contains(const std::vector<AtomId>& v, AtomId a) { return std::find(v.begin(), v.end(), a) != v.end(); }
 
 // One discrete effect block and the precondition of its owner (nullptr for
 // timed effects, which have none).

@@ -8,6 +8,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "core/cli_main.h"
 #include "core/exit_codes.h"
 #include "core/load.h"
 #include "planner/run.h"
@@ -42,16 +43,6 @@ int main(int argc, char** argv) {
                "accept a goal that processes reach after the last action (ENHSP's @PlanEND; not a VAL plan)");
   app.add_flag("--report", opt.report, "print a timeline of the plan and a summary (like the paper's Tables 2-3)");
   app.add_flag("--quiet", opt.quiet, "no progress or statistics on stderr");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    int code = app.exit(e);
-    return code == 0 ? 0 : pddl::EXIT_USAGE;
-  }
-  try {
-    return pddl::planner::run(opt, std::cout, std::cerr);
-  } catch (const std::exception& e) {
-    std::cerr << "planner: internal error: " << e.what() << '\n';
-    return pddl::EXIT_INTERNAL;
-  }
+  return pddl::parse_and_run(app, argc, argv, "planner",
+                             [&] { return pddl::planner::run(opt, std::cout, std::cerr); });
 }

@@ -30,9 +30,6 @@ std::vector<Change> all_changes(const core::Task& task) {
   return out;
 }
 
-bool contains(const std::vector<AtomId>& v, AtomId a) {
-  return std::find(v.begin(), v.end(), a) != v.end();
-}
 
 // Union-find over atom indices.
 struct Components {

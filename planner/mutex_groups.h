@@ -10,6 +10,7 @@
 // effects, timed literals, derived atoms) touches the group.
 #pragma once
 
+#include <algorithm>
 #include <vector>
 
 #include "core/ids.h"
@@ -20,6 +21,10 @@ namespace pddl::planner {
 using AtomGroup = std::vector<core::AtomId>;
 
 std::vector<AtomGroup> find_exactly_one_groups(const core::Task& task);
+
+inline bool contains(const std::vector<core::AtomId>& atoms, core::AtomId a) {
+  return std::find(atoms.begin(), atoms.end(), a) != atoms.end();
+}
 
 // Atoms a condition requires to be true (its top-level conjunction).
 std::vector<core::AtomId> required_atoms(const core::Condition& c);

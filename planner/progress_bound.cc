@@ -7,6 +7,7 @@
 
 #include "core/expression.h"
 #include "planner/affine.h"
+#include "planner/task_bounds.h"
 #include "planner/variable_roles.h"
 
 namespace pddl::planner {
@@ -36,23 +37,7 @@ ProgressBound::ProgressBound(const core::Task& task, core::NumVarId accumulator,
 
   goal_atoms_ = required_atoms(task.goal);
   achievers_.resize(goal_atoms_.size());
-  for (std::size_t g = 0; g < goal_atoms_.size(); ++g) {
-    bool only_actions = true;
-    auto adds = [&](const std::vector<core::EffectSet>& sets) {
-      for (const auto& es : sets)
-        if (std::find(es.adds.begin(), es.adds.end(), goal_atoms_[g]) != es.adds.end()) return true;
-      return false;
-    };
-    for (const auto& e : task.events) only_actions = only_actions && !adds(e.effects);
-    for (const auto& d : task.durative_actions)
-      only_actions = only_actions && !adds(d.start_effects) && !adds(d.end_effects);
-    for (const auto& te : task.timed_effects)
-      only_actions = only_actions && !adds({te.effect});
-    if (!only_actions) continue;
-    for (std::size_t a = 0; a < task.actions.size(); ++a) {
-      if (adds(task.actions[a].effects)) achievers_[g].push_back(a);
-    }
-  }
+  for (std::size_t g = 0; g < goal_atoms_.size(); ++g) achievers_[g] = sole_action_achievers(task, goal_atoms_[g]);
 
   for (std::size_t xi = 0; xi < n; ++xi) {
     if (discrete[xi] || !continuous[xi] || !std::isnan(clock_rate_[xi])) continue;
@@ -106,16 +91,25 @@ ProgressBound::ProgressBound(const core::Task& task, core::NumVarId accumulator,
 
   // Dwell landmarks per achiever (needs an exactly-one mode group).
   dwell_.resize(candidates_.size());
+  dwell_mode_index_.resize(candidates_.size());
   for (std::size_t ci = 0; ci < candidates_.size(); ++ci) {
     dwell_[ci].resize(goal_atoms_.size());
+    dwell_mode_index_[ci].resize(goal_atoms_.size());
     for (std::size_t g = 0; g < goal_atoms_.size(); ++g) {
       dwell_[ci][g].resize(achievers_[g].size());
+      dwell_mode_index_[ci][g].assign(achievers_[g].size(), 0);
       if (!modes_) continue;
       for (std::size_t k = 0; k < achievers_[g].size(); ++k) {
-        dwell_[ci][g][k] = find_dwell_landmark(task, candidates_[ci].x, achievers_[g][k], *modes_, constraint_box_);
+        auto& lm = dwell_[ci][g][k];
+        lm = find_dwell_landmark(task, candidates_[ci].x, achievers_[g][k], *modes_, constraint_box_);
+        if (lm) {
+          dwell_mode_index_[ci][g][k] = static_cast<std::size_t>(
+              std::find(modes_->begin(), modes_->end(), lm->dwell_mode) - modes_->begin());
+        }
       }
     }
   }
+  profiles_.resize(candidates_.size() * goal_atoms_.size());
 }
 
 ProgressBound::Slice ProgressBound::slice(const Candidate& c, std::size_t goal, double t0, double t1) {
@@ -246,9 +240,9 @@ ProgressBound::Slice ProgressBound::slice(const Candidate& c, std::size_t goal, 
 // Slices of absolute time from 0 to the achievers' deadline (or the
 // horizon), each with its bounds, then made non-decreasing by suffix minima.
 const ProgressBound::Profile& ProgressBound::profile(const Candidate& c, std::size_t goal) {
-  auto key = std::pair{static_cast<std::size_t>(&c - candidates_.data()), goal};
-  auto it = profiles_.find(key);
-  if (it != profiles_.end()) return it->second;
+  std::optional<Profile>& cached =
+      profiles_[static_cast<std::size_t>(&c - candidates_.data()) * goal_atoms_.size() + goal];
+  if (cached) return *cached;
   double deadline = horizon_;
   for (std::size_t y = 0; y < clock_rate_.size(); ++y) {
     double r = clock_rate_[y];
@@ -258,6 +252,7 @@ const ProgressBound::Profile& ProgressBound::profile(const Candidate& c, std::si
   Profile p;
   if (deadline > 0) {
     const double width = std::max(kSlice, deadline / static_cast<double>(kMaxSlices));
+    p.width = width;
     for (double t0 = 0.0; t0 < deadline; t0 += width) {
       p.slices.push_back(slice(c, goal, t0, std::min(deadline, t0 + width)));
     }
@@ -271,7 +266,8 @@ const ProgressBound::Profile& ProgressBound::profile(const Candidate& c, std::si
       for (std::size_t m = 0; m < s.mode_rate.size(); ++m) s.mode_rate[m] = std::min(s.mode_rate[m], next.mode_rate[m]);
     }
   }
-  return profiles_.emplace(key, std::move(p)).first->second;
+  cached = std::move(p);
+  return *cached;
 }
 
 // The linear program of the header comment: `progress` units of x and
@@ -285,7 +281,15 @@ double ProgressBound::cheapest(const Profile& p, double now, double progress, do
   double base = 0.0;                    // cost if every prefix second were dwell
   lp_.clear();
   const Slice* first = nullptr;
-  for (const Slice& s : p.slices) {
+  // Start a slice before the one holding `now` (slice bounds are sums of
+  // widths, so they may sit an ulp off k * width); earlier ones end before it.
+  std::size_t from = 0;
+  if (p.width > 0 && now > 0) {
+    const double k = std::floor(now / p.width) - 1.0;
+    if (k > 0) from = std::min(p.slices.size(), static_cast<std::size_t>(k));
+  }
+  for (std::size_t i = from; i < p.slices.size(); ++i) {
+    const Slice& s = p.slices[i];
     if (s.t1 <= now) continue;
     if (!first) first = &s;
     if (need <= 0.0) break;
@@ -336,7 +340,10 @@ double ProgressBound::estimate(const core::State& s) {
       // Per achiever: the progress it still needs (the largest gap over its
       // needs) and the dwell its landmark demands; the goal atom costs at
       // least the cheapest achiever.
-      std::vector<double> gap(achievers_[g].size(), 0.0), theta(achievers_[g].size(), -kInf);
+      std::vector<double>& gap = gap_;
+      std::vector<double>& theta = theta_;
+      gap.assign(achievers_[g].size(), 0.0);
+      theta.assign(achievers_[g].size(), -kInf);
       for (std::size_t i = 0; i < c.needs.size(); ++i) {
         const Need& need = c.needs[i];
         if (need.goal_atom != g) continue;
@@ -348,11 +355,9 @@ double ProgressBound::estimate(const core::State& s) {
       double least = kInf;
       for (std::size_t k = 0; k < achievers_[g].size(); ++k) {
         double dwell = 0.0;
-        std::size_t mode_index = 0;
+        const std::size_t mode_index = dwell_mode_index_[ci][g][k];
         if (const auto& lm = dwell_[ci][g][k]; lm && std::isfinite(theta[k])) {
           dwell = lm->dwell_needed(s, c.x, theta[k]);
-          mode_index = static_cast<std::size_t>(
-              std::find(modes_->begin(), modes_->end(), lm->dwell_mode) - modes_->begin());
         }
         double progress = std::max(0.0, gap[k]);
         if (progress <= 0.0 && dwell <= 0.0) {

@@ -31,7 +31,6 @@
 // without an interval extension), kappa is 0 and so is the bound.
 #pragma once
 
-#include <map>
 #include <optional>
 #include <vector>
 
@@ -78,6 +77,7 @@ class ProgressBound {
   struct Profile {  // per (candidate, goal atom): slices up to the deadline
     std::vector<Slice> slices;
     double rho_max = 0;
+    double width = 0;  // of every slice but the last
   };
 
   Slice slice(const Candidate& c, std::size_t goal, double t0, double t1);
@@ -97,13 +97,17 @@ class ProgressBound {
   std::vector<Candidate> candidates_;
   // [candidate][goal atom][achiever]: the dwell landmark, if any.
   std::vector<std::vector<std::vector<std::optional<DwellLandmark>>>> dwell_;
+  // [candidate][goal atom][achiever]: the landmark's dwell mode as an index
+  // into the mode group.
+  std::vector<std::vector<std::vector<std::size_t>>> dwell_mode_index_;
   // Clock-like fluents are origin + rate * time in every state.
   std::vector<double> clock_origin_;
   bool have_origin_ = false;
-  std::map<std::pair<std::size_t, std::size_t>, Profile> profiles_;
+  std::vector<std::optional<Profile>> profiles_;  // [candidate * goal atoms + goal atom], built on first use
   std::vector<Interval> box_;
   IntervalScratch scratch_;
   std::vector<std::pair<double, double>> lp_;  // scratch: (cost difference, seconds)
+  std::vector<double> gap_, theta_;             // scratch of estimate(), per achiever
 };
 
 }  // namespace pddl::planner

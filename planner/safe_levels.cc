@@ -16,16 +16,11 @@ using core::Condition;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-bool reads(const core::NumExpr& e, std::int32_t x) {
-  return std::any_of(e.code.begin(), e.code.end(),
-                     [&](const core::Instr& in) { return in.op == core::Op::VAR && in.index == x; });
-}
-
 // Every comparison reading x in `c` must bound x from the preferred side by
 // a constant; fills the tightest bound. False when one does not.
 bool collect_tests(const Condition& c, std::int32_t x, std::size_t n, bool higher, double& bound) {
   if (c.kind == Condition::Kind::COMPARE) {
-    if (!reads(c.comparison.lhs, x) && !reads(c.comparison.rhs, x)) return true;
+    if (!reads_var(c.comparison.lhs, x) && !reads_var(c.comparison.rhs, x)) return true;
     auto b = bound_on(c.comparison, x, n);
     if (!b || b->lower != higher) return false;
     bound = higher ? std::max(bound, b->root) : std::min(bound, b->root);

@@ -97,28 +97,33 @@ std::vector<double> clock_rates(const core::Task& task) {
   return rate;
 }
 
+std::vector<std::size_t> sole_action_achievers(const core::Task& task, core::AtomId atom) {
+  auto adds = [&](const std::vector<core::EffectSet>& sets) {
+    return std::any_of(sets.begin(), sets.end(), [&](const core::EffectSet& es) { return contains(es.adds, atom); });
+  };
+  for (const auto& e : task.events)
+    if (adds(e.effects)) return {};
+  for (const auto& d : task.durative_actions)
+    if (adds(d.start_effects) || adds(d.end_effects)) return {};
+  for (const auto& te : task.timed_effects)
+    if (contains(te.effect.adds, atom)) return {};
+  std::vector<std::size_t> out;
+  for (std::size_t a = 0; a < task.actions.size(); ++a)
+    if (adds(task.actions[a].effects)) out.push_back(a);
+  return out;
+}
+
 double goal_deadline(const core::Task& task, double horizon) {
   const std::vector<double> rate = clock_rates(task);
   const std::size_t n = task.numvar_names.size();
-  auto adds = [](const std::vector<core::EffectSet>& sets, core::AtomId a) {
-    for (const auto& es : sets)
-      if (std::find(es.adds.begin(), es.adds.end(), a) != es.adds.end()) return true;
-    return false;
-  };
   double deadline = horizon;
   for (core::AtomId goal : required_atoms(task.goal)) {
-    bool only_actions = true;
-    for (const auto& e : task.events) only_actions = only_actions && !adds(e.effects, goal);
-    for (const auto& d : task.durative_actions)
-      only_actions = only_actions && !adds(d.start_effects, goal) && !adds(d.end_effects, goal);
-    for (const auto& te : task.timed_effects) only_actions = only_actions && !adds({te.effect}, goal);
-    if (!only_actions || task.initial_atoms[goal.index()]) continue;
+    if (task.initial_atoms[goal.index()]) continue;
     // The latest time any achiever allows.
     double latest = -std::numeric_limits<double>::infinity();
-    for (const auto& a : task.actions) {
-      if (!adds(a.effects, goal)) continue;
+    for (std::size_t a : sole_action_achievers(task, goal)) {
       double by = std::numeric_limits<double>::infinity();
-      for (const core::Comparison* cmp : top_level_comparisons(a.precondition)) {
+      for (const core::Comparison* cmp : top_level_comparisons(task.actions[a].precondition)) {
         for (std::size_t y = 0; y < n; ++y) {
           if (std::isnan(rate[y]) || rate[y] <= 0 || std::isnan(task.initial_values[y])) continue;
           auto b = bound_on(*cmp, static_cast<std::int32_t>(y), n);

@@ -20,6 +20,11 @@ std::vector<Interval> constraint_box(const core::Task& task);
 // rate * time in every state.
 std::vector<double> clock_rates(const core::Task& task);
 
+// The actions whose effects add `atom`, or none when something other than an
+// action (an event, a durative snap, a timed effect) can add it too: then
+// no precondition of these actions bounds when the atom can become true.
+std::vector<std::size_t> sole_action_achievers(const core::Task& task, core::AtomId atom);
+
 // The latest absolute time at which a goal state can be reached: the
 // horizon, or earlier when every achiever of some goal atom (a goal atom
 // that only actions add) requires a clock-like fluent to be at most a bound,

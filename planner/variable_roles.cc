@@ -1,5 +1,6 @@
 #include "planner/variable_roles.h"
 
+#include <algorithm>
 #include <vector>
 
 namespace pddl::planner {
@@ -90,12 +91,6 @@ Dep dependence(const NumExpr& e, std::int32_t x) {
   return st.empty() ? Dep::NONE : st.back().dep;
 }
 
-bool reads(const NumExpr& e, std::int32_t x) {
-  for (const core::Instr& in : e.code) {
-    if (in.op == Op::VAR && in.index == x) return true;
-  }
-  return false;
-}
 
 // What we learn about one fluent while walking the task.
 struct Facts {
@@ -142,7 +137,7 @@ class Walker {
     test(task_.goal);
     if (task_.metric) {
       for (std::size_t x = 0; x < facts_.size(); ++x) {
-        if (reads(task_.metric->expr, static_cast<std::int32_t>(x))) facts_[x].read_by_metric = true;
+        if (reads_var(task_.metric->expr, static_cast<std::int32_t>(x))) facts_[x].read_by_metric = true;
       }
     }
   }
@@ -230,6 +225,11 @@ const char* to_string(VarRole role) {
     case VarRole::IRRELEVANT: return "irrelevant";
   }
   return "?";
+}
+
+bool reads_var(const NumExpr& e, std::int32_t x) {
+  return std::any_of(e.code.begin(), e.code.end(),
+                     [&](const core::Instr& in) { return in.op == Op::VAR && in.index == x; });
 }
 
 std::vector<bool> discretely_changed(const core::Task& task) {

@@ -38,6 +38,9 @@ struct VariableRoles {
 // `use_dominance` false makes every fluent but the metric accumulator KEY.
 VariableRoles analyse_variables(const core::Task& task, bool use_dominance);
 
+// Does the expression read fluent x?
+bool reads_var(const core::NumExpr& e, std::int32_t x);
+
 // By NumVarId: fluents some discrete effect writes (an action, an event, a
 // durative snap, a timed effect).
 std::vector<bool> discretely_changed(const core::Task& task);

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/cli_main.h"
 #include "core/exit_codes.h"
 #include "core/load.h"
 #include "core/tolerance.h"
@@ -182,16 +183,5 @@ int main(int argc, char** argv) {
   app.add_flag("--verbose,-v", a.verbose, "list every happening");
   app.add_flag("--strict", a.strict, "tolerated untidy PDDL becomes an error");
   app.add_option("--external-path", a.external_path, "directory to search for external-function libraries");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    int code = app.exit(e);
-    return code == 0 ? 0 : pddl::EXIT_USAGE;
-  }
-  try {
-    return run(a);
-  } catch (const std::exception& e) {
-    std::cerr << "validate: internal error: " << e.what() << '\n';
-    return pddl::EXIT_INTERNAL;
-  }
+  return pddl::parse_and_run(app, argc, argv, "validate", [&] { return run(a); });
 }
