@@ -14,6 +14,7 @@ add_library(pddl_planner
   safe_levels.cc
   time_shift.cc
   dwell_landmark.cc
+  effect_blocks.cc
   plan_writer.cc
   plan_report.cc
   run.cc

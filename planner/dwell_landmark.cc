@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "planner/affine.h"
+#include "planner/effect_blocks.h"
 
 namespace pddl::planner {
 
@@ -16,57 +17,6 @@ using core::EffectSet;
 using core::NumVarId;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-
-// One discrete effect block and the precondition of its owner (nullptr for
-// timed effects, which have none).
-struct Block {
-  const EffectSet* effect;
-  const Condition* pre;
-  bool timed = false;
-};
-
-std::vector<Block> all_blocks(const core::Task& task) {
-  std::vector<Block> out;
-  for (const auto& a : task.actions)
-    for (const auto& e : a.effects) out.push_back({&e, &a.precondition});
-  for (const auto& ev : task.events)
-    for (const auto& e : ev.effects) out.push_back({&e, &ev.precondition});
-  for (const auto& d : task.durative_actions) {
-    for (const auto& e : d.start_effects) out.push_back({&e, &d.at_start});
-    for (const auto& e : d.end_effects) out.push_back({&e, &d.at_end});
-  }
-  for (const auto& t : task.timed_effects) out.push_back({&t.effect, nullptr, true});
-  return out;
-}
-
-const core::NumericEffect* effect_on(const EffectSet& e, NumVarId v) {
-  for (const auto& n : e.numeric)
-    if (n.var == v) return &n;
-  return nullptr;
-}
-
-bool is_constant_assign(const core::NumericEffect& n) {
-  return n.op == core::AssignOp::ASSIGN && n.value.is_constant();
-}
-
-// The rate expression process p gives v (nullptr: none; more than one: fail).
-bool rate_of(const core::Process& p, NumVarId v, const core::NumExpr*& out) {
-  out = nullptr;
-  for (const auto& r : p.rates) {
-    if (r.var != v) continue;
-    if (out) return false;
-    out = &r.rate;
-  }
-  return true;
-}
-
-bool durative_changes(const core::Task& task, NumVarId v) {
-  for (const auto& d : task.durative_actions)
-    for (const auto& r : d.continuous)
-      if (r.var == v) return true;
-  return false;
-}
 
 // Step 1: is y a companion of x? Fills the smallest reset value.
 bool companion(const core::Task& task, NumVarId x, NumVarId y, const std::vector<Block>& blocks,
@@ -194,12 +144,17 @@ bool could_hold_in_mode(const Condition& c, const AtomGroup& group, AtomId m) {
   }
 }
 
-double DwellLandmark::dwell_needed(const core::State& s, NumVarId x, double theta) const {
+double DwellLandmark::resets_needed(const core::State& s, NumVarId x, double theta) const {
   // A located crossing may leave y a hair above K: allow for it.
   const double slack = 1e-6 * (1.0 + std::fabs(cap));
   const double gap = theta - (cap + slack) - (s.values[x.index()] - s.values[companion.index()]);
   if (!(gap > 0.0)) return 0.0;
-  double resets = std::isfinite(gain) ? std::max(1.0, std::ceil(gap / gain - 1e-9)) : 1.0;
+  return std::isfinite(gain) ? std::max(1.0, std::ceil(gap / gain - 1e-9)) : 1.0;
+}
+
+double DwellLandmark::dwell_needed(const core::State& s, NumVarId x, double theta) const {
+  const double resets = resets_needed(s, x, theta);
+  if (resets <= 0.0) return 0.0;
   const double per_reset = std::max(0.0, (threshold - entry) / rate);
   const double first = s.atoms[dwell_mode.index()]
                            ? std::max(0.0, (threshold - s.values[timer.index()]) / rate)

@@ -49,6 +49,9 @@ struct DwellLandmark {
   double rate = 1.0;         // r
   bool one_dwell_per_reset = true;
 
+  // Resets of the companion still needed before the achiever, which needs
+  // x >= theta, can apply from state s (0 when none is).
+  double resets_needed(const core::State& s, core::NumVarId x, double theta) const;
   // Time still needed in dwell_mode before the achiever, which needs
   // x >= theta, can apply from state s.
   double dwell_needed(const core::State& s, core::NumVarId x, double theta) const;

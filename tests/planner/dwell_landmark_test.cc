@@ -15,48 +15,16 @@
 #include "planner/variable_roles.h"
 #include "tests/planner/planner_test_util.h"
 #include "tests/planner/shuttle.h"
+#include "tests/planner/task_lookup.h"
 
 namespace pddl::planner::testing {
 namespace {
-
-std::size_t action_index(const core::Task& task, const std::string& name) {
-  for (std::size_t a = 0; a < task.actions.size(); ++a)
-    if (task.actions[a].name == name) return a;
-  throw std::runtime_error("no action " + name);
-}
-
-core::AtomId atom(const core::Task& task, const std::string& name) {
-  for (std::size_t a = 0; a < task.atom_names.size(); ++a)
-    if (task.atom_names[a] == name) return core::AtomId(static_cast<std::int32_t>(a));
-  throw std::runtime_error("no atom " + name);
-}
-
-core::NumVarId var(const core::Task& task, const std::string& name) {
-  for (std::size_t x = 0; x < task.numvar_names.size(); ++x)
-    if (task.numvar_names[x] == name) return core::NumVarId(static_cast<std::int32_t>(x));
-  throw std::runtime_error("no fluent " + name);
-}
-
-const AtomGroup& group_with(const std::vector<AtomGroup>& groups, const core::Task& task,
-                            const std::string& atom) {
-  for (const AtomGroup& g : groups)
-    for (core::AtomId a : g)
-      if (task.atom_names[a.index()] == atom) return g;
-  throw std::runtime_error("no group with " + atom);
-}
 
 std::optional<DwellLandmark> landmark(const core::Task& task, const std::string& achiever,
                                       const std::string& mode_atom) {
   auto groups = find_exactly_one_groups(task);
   return find_dwell_landmark(task, var(task, "x"), action_index(task, achiever),
                              group_with(groups, task, mode_atom), constraint_box(task));
-}
-
-core::State initial(const core::Task& task) {
-  core::Simulator sim(task);
-  core::State s = sim.initial_state();
-  EXPECT_TRUE(sim.start(s).ok());
-  return s;
 }
 
 TEST(DwellLandmark, FoundOnTheShuttle) {
@@ -110,18 +78,6 @@ TEST(DwellLandmark, NotFoundWhenTheTimerIsNotResetOnEntry) {
   d.replace(d.find("(assign (tc) 0)"), 15, "");
   core::Task task = ground_or_fail(d, kShuttleProblem);
   EXPECT_FALSE(landmark(task, "finish", "moving").has_value());
-}
-
-core::Task load_rover(const std::string& problem) {
-  DiagnosticSink sink;
-  core::LoadOptions lo;
-  lo.external_path = {ROVER_LIBRARY_DIR};
-  auto task = core::load_task(PDDL_SOURCE_DIR "/domains/rover-domain.pddl",
-                              PDDL_SOURCE_DIR "/problems/" + problem, lo, sink);
-  std::ostringstream msgs;
-  sink.print(msgs);
-  if (!task) throw std::runtime_error(msgs.str());
-  return std::move(*task);
 }
 
 TEST(DwellLandmark, TheRoverMustCoolOnceFor2mAndThriceFor5m) {
