@@ -15,6 +15,8 @@ add_library(pddl_planner
   time_shift.cc
   dwell_landmark.cc
   effect_blocks.cc
+  kinematic_bound.cc
+  stretch_schedule.cc
   plan_writer.cc
   plan_report.cc
   run.cc

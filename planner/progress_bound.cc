@@ -18,7 +18,7 @@ using core::Condition;
 using core::Op;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr int kPieces = 32;
+constexpr int kPieces = 512;
 
 constexpr double kSlice = 0.25;      // seconds per time slice
 constexpr std::size_t kMaxSlices = 4096;
@@ -27,7 +27,7 @@ constexpr std::size_t kMaxSlices = 4096;
 
 ProgressBound::ProgressBound(const core::Task& task, core::NumVarId accumulator,
                              const AtomGroup* modes, const std::vector<Interval>& constraint_box,
-                             const std::vector<double>& clock_rate, double horizon)
+                             const std::vector<double>& clock_rate, double horizon, double dt)
     : task_(task), accumulator_(accumulator), modes_(modes), constraint_box_(constraint_box),
       clock_rate_(clock_rate), horizon_(horizon) {
   const std::size_t n = task.numvar_names.size();
@@ -109,7 +109,77 @@ ProgressBound::ProgressBound(const core::Task& task, core::NumVarId accumulator,
       }
     }
   }
+  // Kinematic chains per achiever, sized by the progress the initial state needs.
+  kinematic_.resize(candidates_.size());
+  kinematic_progress_.resize(candidates_.size());
+  schedules_.resize(candidates_.size());
+  for (std::size_t ci = 0; ci < candidates_.size(); ++ci) {
+    const Candidate& c = candidates_[ci];
+    kinematic_[ci].resize(goal_atoms_.size());
+    kinematic_progress_[ci].resize(goal_atoms_.size());
+    schedules_[ci].resize(goal_atoms_.size());
+    for (std::size_t g = 0; g < goal_atoms_.size(); ++g) {
+      kinematic_[ci][g].resize(achievers_[g].size());
+      kinematic_progress_[ci][g].assign(achievers_[g].size(), 0.0);
+      schedules_[ci][g].resize(achievers_[g].size());
+      for (std::size_t k = 0; k < achievers_[g].size(); ++k) {
+        double most = 0.0;
+        for (std::size_t i = 0; i < c.needs.size(); ++i) {
+          const Need& need = c.needs[i];
+          if (need.goal_atom != g || c.achiever_of[i] != k) continue;
+          const double x0 = task.initial_values[c.x.index()];
+          most = std::max(most, need.from_below ? need.threshold - x0 : x0 - need.threshold);
+        }
+        if (!(most > 0.0) || !std::isfinite(most)) continue;
+        const auto& lm = dwell_[ci][g][k];
+        const DwellLandmark* landmark = lm ? &*lm : nullptr;
+        auto chain = find_kinematic_chain(task, c.x, achievers_[g][k], landmark, modes_, constraint_box_,
+                                          clock_rate_);
+        if (!chain) continue;
+        const double gain = landmark ? landmark->gain : kInf;
+        auto& kin = kinematic_[ci][g][k].emplace(*chain, dt, std::min(gain, 1.01 * most + 1.0));
+        // A speed bound the lattice proves holds in every reachable state:
+        // it tightens the box every slice is evaluated over.
+        const double cap = kin.speed_cap(task.initial_values[chain->speed.index()],
+                                         task.initial_values[chain->accel.index()]);
+        kin.use_speed_cap(cap);
+        Interval& box = constraint_box_[chain->speed.index()];
+        box.hi = std::min(box.hi, cap);
+        kinematic_progress_[ci][g][k] = 1.01 * most + 1.0;
+      }
+    }
+  }
   profiles_.resize(candidates_.size() * goal_atoms_.size());
+}
+
+double ProgressBound::in_order(std::size_t ci, std::size_t g, std::size_t k, const Profile& prof,
+                               const core::State& s, double progress, double theta) {
+  auto& kin = kinematic_[ci][g][k];
+  const auto& lm = dwell_[ci][g][k];
+  if (!kin || !lm || !std::isfinite(theta) || prof.slices.empty()) return 0.0;
+  const double per_reset = std::max(0.0, (lm->threshold - lm->entry) / lm->rate);
+  auto& schedule = schedules_[ci][g][k];
+  if (!schedule) {
+    SliceRates rates;
+    rates.width = prof.width > 0 ? prof.width : prof.slices.front().t1 - prof.slices.front().t0;
+    const std::size_t mode = dwell_mode_index_[ci][g][k];
+    for (const Slice& sl : prof.slices) {
+      rates.kappa.push_back(std::isfinite(sl.kappa) ? sl.kappa : 0.0);
+      rates.dwell.push_back(std::isfinite(sl.mode_rate[mode]) ? sl.mode_rate[mode] : 0.0);
+      for (std::size_t j = 0; j < kLines; ++j) {
+        rates.alpha[j].push_back(sl.alpha[j]);
+        rates.gamma[j].push_back(sl.gamma[j]);
+      }
+    }
+    const double most = kinematic_progress_[ci][g][k];
+    const int pairs = static_cast<int>(std::ceil(most / lm->gain));
+    schedule.emplace(std::move(rates), *kin, lm->gain, per_reset, most, pairs);
+  }
+  const int resets = static_cast<int>(lm->resets_needed(s, candidates_[ci].x, theta));
+  const bool in_dwell = s.atoms[lm->dwell_mode.index()];
+  const double left = in_dwell ? std::max(0.0, (lm->threshold - s.values[lm->timer.index()]) / lm->rate) : 0.0;
+  const double cap = constraint_box_[lm->companion.index()].hi - s.values[lm->companion.index()];
+  return schedule->estimate(s, s.time, progress, resets, cap, in_dwell, left);
 }
 
 ProgressBound::Slice ProgressBound::slice(const Candidate& c, std::size_t goal, double t0, double t1) {
@@ -202,6 +272,7 @@ ProgressBound::Slice ProgressBound::slice(const Candidate& c, std::size_t goal, 
   else members.push_back(core::AtomId());  // one pseudo-mode: nothing known
   out.kappa = kInf;
   out.mode_rate.assign(members.size(), kInf);
+  pieces_.clear();
   for (int k = 0; k < pieces; ++k) {
     if (split >= 0) {
       double w = (whole.hi - whole.lo) / pieces;
@@ -228,11 +299,58 @@ ProgressBound::Slice ProgressBound::slice(const Candidate& c, std::size_t goal, 
       if (std::isnan(r_lo)) r_lo = 0.0;
       out.mode_rate[mi] = std::min(out.mode_rate[mi], std::max(0.0, r_lo));
       if (!(rho_hi > 0.0)) continue;  // no progress in this piece and mode
+      pieces_.emplace_back(std::max(0.0, r_lo), rho_hi);
       out.rho = std::max(out.rho, rho_hi);
       double ratio = r_lo > 0.0 ? r_lo / rho_hi : 0.0;
       if (std::isnan(ratio)) ratio = 0.0;
       out.kappa = std::min(out.kappa, ratio);
     }
+  }
+  // Lines under the rate: the lower convex hull of (0, least rate of any
+  // mode) and (rho_hi, least R) of every progressing piece lies under R
+  // wherever rho can be (a line of slope >= 0 only needs each piece's
+  // fastest end); take its edges at a few speeds.
+  double floor_rate = *std::min_element(out.mode_rate.begin(), out.mode_rate.end());
+  if (!std::isfinite(floor_rate)) floor_rate = 0.0;
+  pieces_.emplace_back(floor_rate, 0.0);
+  std::sort(pieces_.begin(), pieces_.end(), [](const auto& x, const auto& y) {
+    return x.second < y.second || (x.second == y.second && x.first < y.first);
+  });
+  hull_.clear();
+  for (const auto& [r, rho] : pieces_) {
+    if (!hull_.empty() && hull_.back().second == rho) continue;  // the lower of equal speeds came first
+    while (hull_.size() >= 2) {
+      const auto& [r1, x1] = hull_[hull_.size() - 2];
+      const auto& [r2, x2] = hull_.back();
+      if ((r2 - r1) * (rho - x1) >= (r - r1) * (x2 - x1)) hull_.pop_back();  // not below the chord
+      else break;
+    }
+    hull_.emplace_back(r, rho);
+  }
+  for (std::size_t j = 0; j < kLines; ++j) {
+    const double at = hull_.back().second * static_cast<double>(j) / static_cast<double>(kLines - 1);
+    std::size_t e = 0;
+    while (e + 2 < hull_.size() && hull_[e + 1].second < at) ++e;
+    double alpha = hull_[e].first, gamma = 0.0;
+    if (e + 1 < hull_.size()) {
+      gamma = (hull_[e + 1].first - hull_[e].first) / (hull_[e + 1].second - hull_[e].second);
+      alpha = hull_[e].first - gamma * hull_[e].second;
+    }
+    if (!(gamma >= 0.0) || !std::isfinite(gamma)) {
+      gamma = 0.0;
+      alpha = std::min_element(hull_.begin(), hull_.end())->first;
+    }
+    if (alpha < 0.0) {
+      // A negative intercept would count time against the bound, and only
+      // a lower bound on time is known: use the line through 0 instead.
+      alpha = 0.0;
+      gamma = kInf;
+      for (const auto& [r, rho] : hull_)
+        if (rho > 0) gamma = std::min(gamma, r / rho);
+      if (!std::isfinite(gamma)) gamma = 0.0;
+    }
+    out.alpha[j] = std::min(alpha, floor_rate);
+    out.gamma[j] = gamma;
   }
   return out;
 }
@@ -263,6 +381,10 @@ const ProgressBound::Profile& ProgressBound::profile(const Candidate& c, std::si
     if (k + 1 < p.slices.size()) {
       const Slice& next = p.slices[k + 1];
       s.kappa = std::min(s.kappa, next.kappa);
+      for (std::size_t j = 0; j < kLines; ++j) {
+        s.alpha[j] = std::min(s.alpha[j], next.alpha[j]);
+        s.gamma[j] = std::min(s.gamma[j], next.gamma[j]);
+      }
       for (std::size_t m = 0; m < s.mode_rate.size(); ++m) s.mode_rate[m] = std::min(s.mode_rate[m], next.mode_rate[m]);
     }
   }
@@ -364,7 +486,9 @@ double ProgressBound::estimate(const core::State& s) {
           least = 0.0;
           break;
         }
-        least = std::min(least, cheapest(prof, s.time, progress, dwell, mode_index));
+        double here = cheapest(prof, s.time, progress, dwell, mode_index);
+        if (std::isfinite(here)) here = std::max(here, in_order(ci, g, k, prof, s, progress, theta[k]));
+        least = std::min(least, here);
       }
       if (least == kInf) return kInf;
       bound = std::max(bound, least);

@@ -26,11 +26,16 @@
 // time where kappa_k rho_max - beta_k is least. Both are computed exactly.
 // More time needed than the deadline leaves is a proven dead end.
 //
+// With a kinematic chain (kinematic_bound.h) and a dwell landmark, the
+// estimate is the larger of this LP and the bound that keeps stretches and
+// dwells in order (stretch_schedule.h).
+//
 // Every step is a relaxation, so the bound never exceeds the true cost; if
 // anything it needs is missing (unbounded fluents, external functions
 // without an interval extension), kappa is 0 and so is the bound.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <vector>
 
@@ -38,15 +43,18 @@
 #include "core/task.h"
 #include "planner/dwell_landmark.h"
 #include "planner/interval.h"
+#include "planner/kinematic_bound.h"
+#include "planner/stretch_schedule.h"
 #include "planner/mutex_groups.h"
 
 namespace pddl::planner {
 
 class ProgressBound {
  public:
+  static constexpr std::size_t kLines = kRateLines;
   ProgressBound(const core::Task& task, core::NumVarId accumulator, const AtomGroup* modes,
                 const std::vector<Interval>& constraint_box, const std::vector<double>& clock_rate,
-                double horizon);
+                double horizon, double dt = 1.0);
 
   // 0 when nothing is known.
   double estimate(const core::State& s);
@@ -73,6 +81,9 @@ class ProgressBound {
     double kappa = 0;                // least R / rho where rho can be > 0 (inf: no progress)
     double rho = 0;                  // largest rho
     std::vector<double> mode_rate;   // per member of modes_: least R
+    // Lines under R: R >= alpha[j] + gamma[j] rho in every mode where x
+    // progresses, and R >= alpha[j] in every mode (stretch_schedule.h).
+    std::array<double, kLines> alpha{}, gamma{};
   };
   struct Profile {  // per (candidate, goal atom): slices up to the deadline
     std::vector<Slice> slices;
@@ -82,6 +93,10 @@ class ProgressBound {
 
   Slice slice(const Candidate& c, std::size_t goal, double t0, double t1);
   const Profile& profile(const Candidate& c, std::size_t goal);
+  // The bound that keeps the order of stretches and dwells
+  // (stretch_schedule.h); 0 when no kinematic chain and landmark apply.
+  double in_order(std::size_t ci, std::size_t g, std::size_t k, const Profile& prof, const core::State& s,
+                  double progress, double theta);
   double cheapest(const Profile& p, double now, double progress, double dwell, std::size_t dwell_mode);
 
   const core::Task& task_;
@@ -97,6 +112,10 @@ class ProgressBound {
   std::vector<Candidate> candidates_;
   // [candidate][goal atom][achiever]: the dwell landmark, if any.
   std::vector<std::vector<std::vector<std::optional<DwellLandmark>>>> dwell_;
+  // [candidate][goal atom][achiever]: the kinematic bound, if any.
+  std::vector<std::vector<std::vector<std::optional<KinematicBound>>>> kinematic_;
+  std::vector<std::vector<std::vector<double>>> kinematic_progress_;  // the progress it was sized for
+  std::vector<std::vector<std::vector<std::optional<StretchSchedule>>>> schedules_;  // built on first use
   // [candidate][goal atom][achiever]: the landmark's dwell mode as an index
   // into the mode group.
   std::vector<std::vector<std::vector<std::size_t>>> dwell_mode_index_;
@@ -107,6 +126,7 @@ class ProgressBound {
   std::vector<Interval> box_;
   IntervalScratch scratch_;
   std::vector<std::pair<double, double>> lp_;  // scratch: (cost difference, seconds)
+  std::vector<std::pair<double, double>> pieces_, hull_;  // scratch of slice(): (least R, largest rho)
   std::vector<double> gap_, theta_;             // scratch of estimate(), per achiever
 };
 

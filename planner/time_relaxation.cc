@@ -124,7 +124,7 @@ TimeRelaxationHeuristic::TimeRelaxationHeuristic(const core::Task& task,
       if (covers) mode_group_ = static_cast<int>(g);
     }
     const AtomGroup* modes = mode_group_ >= 0 ? &groups_[static_cast<std::size_t>(mode_group_)] : nullptr;
-    progress_.emplace(task, accumulator_, modes, constraint_box_, clock_rate_, options.horizon);
+    progress_.emplace(task, accumulator_, modes, constraint_box_, clock_rate_, options.horizon, options.dt);
   }
 }
 

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/planner/planner_test_util.h"
+#include "tests/planner/cart.h"
 #include "tests/planner/shuttle.h"
 
 namespace pddl::planner::testing {
@@ -106,6 +107,10 @@ const char* kGearsProblem = R"(
 // The shuttle of shuttle.h with 4 m to go by t = 10 (small enough to enumerate).
 const std::string kShuttle4m = shuttle("4", "10");
 
+// The cart of cart.h with 4 m to go by t = 14: one forced cooling, and the
+// kinematic bound applies.
+const std::string kCart4m = cart("4", "14");
+
 std::string describe_state(const core::Task& task, const core::State& s) {
   std::string out;
   for (std::size_t a = 0; a < s.atoms.size(); ++a)
@@ -182,7 +187,8 @@ INSTANTIATE_TEST_SUITE_P(Metrics, Optimality,
                                            Case{"total-cost-short", kDeliverDomain, kDeliverProblem, 4.0},
                                            Case{"accumulated", kDriveDomain, kDriveProblem, 12.0},
                                            Case{"gears", kGearsDomain, kGearsProblem, 12.0},
-                                           Case{"dwell", kShuttle4m.c_str(), kShuttleProblem, 10.0}),
+                                           Case{"dwell", kShuttle4m.c_str(), kShuttleProblem, 10.0},
+                                           Case{"kinematic", kCart4m.c_str(), kCartProblem, 14.0}),
                          [](const auto& info) {
                            std::string n = info.param.name;
                            for (char& ch : n) if (ch == '-') ch = '_';
