@@ -35,6 +35,13 @@ inline constexpr double kZenoStretch = 1e-6;
 inline constexpr double kAdaptiveRtol = 1e-10;
 inline constexpr double kAdaptiveAtol = 1e-10;
 
+// The planner's error control when it simulates its own search steps. The
+// validator, and the planner's continuous-time check of the plan it found,
+// keep kAdaptiveRtol. Measured on the rover family: the optimal costs agree
+// with those found at kAdaptiveRtol to the last printed digit (the 5 m cost
+// to 1e-12 relative), and the search is about a quarter faster.
+inline constexpr double kPlannerAdaptiveRtol = 1e-7;
+
 // Default substep of the fixed-step integrators (RK4, Euler) in seconds.
 inline constexpr double kFixedStep = 1e-3;
 

@@ -11,6 +11,7 @@
 
 #include "core/exit_codes.h"
 #include "core/load.h"
+#include "core/tolerance.h"
 #include "planner/heuristic.h"
 #include "planner/plan_report.h"
 #include "planner/plan_writer.h"
@@ -95,6 +96,9 @@ int run(const RunOptions& opt, std::ostream& out, std::ostream& err) {
   for (int round = 0; round <= opt.refine; ++round) {
     core::SimOptions sim_options;
     sim_options.ordering = core::Ordering::SEQUENTIAL;
+    // Looser than the validator's error control (core/tolerance.h).
+    sim_options.integration.rtol = core::tol::kPlannerAdaptiveRtol;
+    sim_options.integration.atol = core::tol::kPlannerAdaptiveRtol;
     core::Simulator sim(task, sim_options);
     HeuristicOptions ho{so.dt, so.horizon, !task.metric || task.metric->minimize};
     std::unique_ptr<Heuristic> h = make_heuristic(hname, task, ho);
