@@ -37,9 +37,9 @@ inline constexpr double kAdaptiveAtol = 1e-10;
 
 // The planner's error control when it simulates its own search steps. The
 // validator, and the planner's continuous-time check of the plan it found,
-// keep kAdaptiveRtol. Measured on the rover family: the optimal costs agree
-// with those found at kAdaptiveRtol to the last printed digit (the 5 m cost
-// to 1e-12 relative), and the search is about a quarter faster.
+// keep kAdaptiveRtol. Measured on the rover: the same states expanded and
+// the same optimal cost bit for bit (3 m and 5 m), and the 3 m search takes
+// 0.39 s instead of 0.53 s.
 inline constexpr double kPlannerAdaptiveRtol = 1e-7;
 
 // Default substep of the fixed-step integrators (RK4, Euler) in seconds.

@@ -223,6 +223,15 @@ std::optional<KinematicChain> find_kinematic_chain(const core::Task& task, NumVa
     }
   }
   out.exclusive = exclusive && !jerk_modes.empty();
+  // The lattice needs a to change only by commands while moving outside the
+  // braking modes: an assignment must need rest or switch into such a mode.
+  for (const Block& b : blocks) {
+    const core::NumericEffect* e = effect_on(*b.effect, *a);
+    if (!e || e->op != core::AssignOp::ASSIGN) continue;
+    const bool to_braking = std::any_of(jerk_modes.begin(), jerk_modes.end(),
+                                        [&](AtomId m) { return contains(b.effect->adds, m); });
+    if (!needs_rest(b.pre, *v, n) && !to_braking) out.lattice_safe = false;
+  }
   out.jerk_exact = out.exclusive && jerk_exact;
   out.jerk_modes = jerk_modes;
   // Step 4: the seams are at rest.
@@ -235,6 +244,7 @@ std::optional<KinematicChain> find_kinematic_chain(const core::Task& task, NumVa
       if (!unconditional(*b.effect) || !needs_rest(b.pre, *v, n)) return std::nullopt;
       const core::NumericEffect* e = effect_on(*b.effect, *a);
       if (!e || !is_constant_assign(*e) || e->value.code[0].value > 0) return std::nullopt;
+      if (e->value.code[0].value != 0.0) out.lattice_safe = false;  // stretches would not start at a = 0
     }
     for (const auto& p : task.processes) {
       const core::NumExpr* r = nullptr;
@@ -260,7 +270,7 @@ KinematicBound::KinematicBound(const KinematicChain& chain, double dt, double lo
   grid_ = range_ / static_cast<double>(kCellsPerStretch);
   cells_ = kCellsPerStretch + 2;
   const double c = chain_.step_up;
-  lattice_ = std::isfinite(c) && c > 0 && c == chain_.step_down && !chain_.instant_stop &&
+  lattice_ = std::isfinite(c) && c > 0 && c == chain_.step_down && !chain_.instant_stop && chain_.lattice_safe &&
              (chain_.jerk_modes.empty() || chain_.jerk_exact) && chain_.v_max / (c * dt_) < kMaxLattice &&
              (chain_.a_hi - chain_.a_lo) / c < kMaxLattice;
   cap_ = chain_.v_max;

@@ -74,6 +74,9 @@ struct KinematicChain {
   double jerk = 0.0;             // largest rate at which processes lower a
   bool instant_stop = false;     // v can be set to <= 0 while still moving
   bool stops_at_zero = true;     // every discrete change of v sets it to exactly 0
+  // a changes while moving only by commands or on entering a braking mode,
+  // and is 0 when a stretch starts after a reset (the lattice holds).
+  bool lattice_safe = true;
   // Commands never apply in the modes where processes lower a, and entering
   // or leaving those modes sets a := 0: a deceleration is shaped by one or
   // the other, not both.

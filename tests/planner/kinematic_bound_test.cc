@@ -6,7 +6,7 @@
 
 #include <cmath>
 #include <fstream>
-#include <cstdio>
+#include <iterator>
 #include <functional>
 
 #include "planner/dwell_landmark.h"
@@ -162,7 +162,6 @@ TEST(KinematicBound, TheRoversStretchesTakeLongerThanFullSpeedWould) {
   // The optimal plan's last stretch: 49.5 cm from the restart at 25.9 s to
   // rest (halt) at 34.0 s. Full speed at once would take 4.95 s.
   const double last = bound.rest_time(49.5);
-  std::printf("rest_time(49.5)=%g rest_time(150.78)=%g rest_time(100)=%g\n", last, bound.rest_time(150.78), bound.rest_time(100));
   EXPECT_LE(last, 34.0 - 25.909);
   EXPECT_GT(last, 7.5);
   // Its first stretch: 150.8 cm in 19.91 s (to the arrest), 15.1 s at full speed.
@@ -181,9 +180,40 @@ TEST(KinematicBound, RaisesTheRoverEstimateBelowTheOptimum) {
   core::Task task = load_rover("rover-problem.pddl");
   auto h = make_heuristic("progress", task, HeuristicOptions{1.0, 3600.0, true});
   const double h0 = h->estimate(initial(task));
-  std::printf("h(s0) = %.4f\n", h0);
   EXPECT_GT(h0, 1037.6 + 50.0);  // the bound without the kinematics
   EXPECT_LE(h0, 1345.6751571458858);  // the optimum
+}
+
+}  // namespace
+}  // namespace pddl::planner::testing
+
+namespace pddl::planner::testing {
+namespace {
+
+TEST(KinematicBound, TheLatticeCapsTheRoverSpeedAtNineUnlessAnEventMovesTheAcceleration) {
+  core::Task task = load_rover("rover-problem.pddl");
+  Found f = chain_of(task, "d", "arrive", "running");
+  ASSERT_TRUE(f.chain.has_value());
+  EXPECT_TRUE(f.chain->lattice_safe);
+  EXPECT_DOUBLE_EQ(KinematicBound(*f.chain, 1.0, f.landmark->gain).speed_cap(0.0, 0.0), 9.0);
+  // Off the lattice at the start: no cap beyond v-max.
+  EXPECT_DOUBLE_EQ(KinematicBound(*f.chain, 1.0, f.landmark->gain).speed_cap(0.5, 0.0), 10.0);
+
+  // An event that sets a := 0 while the rover moves, outside braking, puts
+  // v off the lattice: the chain stays, the cap goes.
+  std::ifstream in(PDDL_SOURCE_DIR "/domains/rover-domain.pddl");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string coast =
+      "  (:event coast :parameters () :precondition (and (running) (>= (a) 4.5) (>= (s) 100))\n"
+      "    :effect (assign (a) 0))\n)";
+  text.replace(text.rfind(')'), 1, coast);
+  const std::string path = ::testing::TempDir() + "/rover-coast.pddl";
+  std::ofstream(path) << text;
+  core::Task edited = load_rover("rover-problem.pddl", path);
+  Found g = chain_of(edited, "d", "arrive", "running");
+  ASSERT_TRUE(g.chain.has_value());
+  EXPECT_FALSE(g.chain->lattice_safe);
+  EXPECT_DOUBLE_EQ(KinematicBound(*g.chain, 1.0, g.landmark->gain).speed_cap(0.0, 0.0), 10.0);
 }
 
 }  // namespace
