@@ -395,16 +395,18 @@ KinematicBound::Endings KinematicBound::braking_endings(double v0, double a0) co
   return {{t * (1.0 - 1e-9), d * (1.0 + 1e-9) + 1e-9}};
 }
 
-std::vector<double> KinematicBound::table(Endings endings, std::size_t cells) const {
-  std::sort(endings.begin(), endings.end(), [](const auto& x, const auto& y) { return x.second > y.second; });
+std::vector<double> KinematicBound::table(const Endings& endings, std::size_t cells) const {
+  // Per cell, the earliest ending whose progress reaches into it (progress
+  // beyond the table counts for the last cell); then the least from each
+  // cell upwards: covering j cells, any ending that covers at least as much.
   std::vector<double> out(cells, kInf);
-  std::size_t e = 0;
-  double least = kInf;
-  for (std::size_t j = cells; j-- > 0;) {
-    const double need = static_cast<double>(j) * grid_;
-    while (e < endings.size() && endings[e].second >= need) least = std::min(least, endings[e++].first);
-    out[j] = least;
+  for (const auto& [time, progress] : endings) {
+    if (!(progress >= 0.0)) continue;  // covers nothing
+    const double at = progress / grid_;
+    const std::size_t j = at >= static_cast<double>(cells - 1) ? cells - 1 : static_cast<std::size_t>(std::floor(at));
+    out[j] = std::min(out[j], time);
   }
+  for (std::size_t j = cells - 1; j-- > 0;) out[j] = std::min(out[j], out[j + 1]);
   return out;
 }
 

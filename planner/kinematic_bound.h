@@ -145,7 +145,7 @@ class KinematicBound {
   Endings box_endings(double v0) const;
   Endings braking_endings(double v0, double a0) const;
   // Per distance cell j: the least end among endings covering j cells.
-  std::vector<double> table(Endings endings, std::size_t cells) const;
+  std::vector<double> table(const Endings& endings, std::size_t cells) const;
   // The current stretch's table for state s.
   const std::vector<double>& current_table(const core::State& s);
 
