@@ -13,6 +13,13 @@ function(pddl_add_test name)
     PROPERTIES ENVIRONMENT "PDDL_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endfunction()
 
+# A test that loads the rover domain, with its engine-power library.
+function(pddl_add_rover_test name)
+  pddl_add_test(${name} ${ARGN})
+  add_dependencies(${name} rover_power)
+  target_compile_definitions(${name} PRIVATE ROVER_LIBRARY_DIR="$<TARGET_FILE_DIR:rover_power>")
+endfunction()
+
 foreach(dir parser core planner validator integration)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})

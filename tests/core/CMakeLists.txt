@@ -20,8 +20,5 @@ pddl_add_test(core_ground_external_test SOURCES ground_external_test.cc LIBS pdd
 add_dependencies(core_ground_external_test pddl_ext_test pddl_ext_badabi)
 target_compile_definitions(core_ground_external_test PRIVATE
   PDDL_EXT_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}/ext")
-pddl_add_test(core_ground_corpus_test SOURCES ground_corpus_test.cc LIBS pddl_core)
-add_dependencies(core_ground_corpus_test rover_power)
-target_compile_definitions(core_ground_corpus_test PRIVATE
-  ROVER_LIBRARY_DIR="$<TARGET_FILE_DIR:rover_power>")
+pddl_add_rover_test(core_ground_corpus_test SOURCES ground_corpus_test.cc LIBS pddl_core)
 pddl_add_test(core_sim_zeno_test SOURCES sim_zeno_test.cc LIBS pddl_core)

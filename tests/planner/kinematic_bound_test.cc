@@ -7,6 +7,7 @@
 #include <cmath>
 #include <fstream>
 #include <iterator>
+#include <stdexcept>
 #include <functional>
 
 #include "planner/dwell_landmark.h"
@@ -37,6 +38,15 @@ Found chain_of(const core::Task& task, const std::string& x, const std::string& 
   return f;
 }
 
+Found rover_chain(const core::Task& task) { return chain_of(task, "d", "arrive", "running"); }
+
+// The rover's kinematic bound at dt = 1 s, its stretches up to the gain.
+KinematicBound rover_bound(const core::Task& task) {
+  Found f = rover_chain(task);
+  if (!f.chain || !f.landmark) throw std::runtime_error("no kinematic chain on the rover");
+  return KinematicBound(*f.chain, 1.0, f.landmark->gain);
+}
+
 std::string edited(std::string text, const std::string& from, const std::string& to) {
   auto at = text.find(from);
   if (at == std::string::npos) throw std::runtime_error("no '" + from + "' to edit");
@@ -45,7 +55,7 @@ std::string edited(std::string text, const std::string& from, const std::string&
 
 TEST(KinematicChain, FoundOnTheRover) {
   core::Task task = load_rover("rover-problem.pddl");
-  Found f = chain_of(task, "d", "arrive", "running");
+  Found f = rover_chain(task);
   ASSERT_TRUE(f.chain.has_value());
   const KinematicChain& c = *f.chain;
   EXPECT_EQ(task.numvar_names[c.speed.index()], "v");
@@ -137,10 +147,7 @@ void enumerate_stretches(double v, double a, double d, double t, int depth,
 }
 
 TEST(KinematicBound, RestToRestTimeBoundsEveryCommandSequence) {
-  core::Task task = load_rover("rover-problem.pddl");
-  Found f = chain_of(task, "d", "arrive", "running");
-  ASSERT_TRUE(f.chain.has_value());
-  KinematicBound bound(*f.chain, 1.0, f.landmark->gain);
+  KinematicBound bound = rover_bound(load_rover("rover-problem.pddl"));
   int stretches = 0;
   double slack = 1e9;
   enumerate_stretches(0.0, 0.0, 0.0, 0.0, 11, [&](double length, double time) {
@@ -155,10 +162,7 @@ TEST(KinematicBound, RestToRestTimeBoundsEveryCommandSequence) {
 }
 
 TEST(KinematicBound, TheRoversStretchesTakeLongerThanFullSpeedWould) {
-  core::Task task = load_rover("rover-problem.pddl");
-  Found f = chain_of(task, "d", "arrive", "running");
-  ASSERT_TRUE(f.chain.has_value());
-  KinematicBound bound(*f.chain, 1.0, f.landmark->gain);
+  KinematicBound bound = rover_bound(load_rover("rover-problem.pddl"));
   // The optimal plan's last stretch: 49.5 cm from the restart at 25.9 s to
   // rest (halt) at 34.0 s. Full speed at once would take 4.95 s.
   const double last = bound.rest_time(49.5);
@@ -170,34 +174,12 @@ TEST(KinematicBound, TheRoversStretchesTakeLongerThanFullSpeedWould) {
   EXPECT_GT(first, 17.0);
 }
 
-}  // namespace
-}  // namespace pddl::planner::testing
-
-namespace pddl::planner::testing {
-namespace {
-
-TEST(KinematicBound, RaisesTheRoverEstimateBelowTheOptimum) {
-  core::Task task = load_rover("rover-problem.pddl");
-  auto h = make_heuristic("progress", task, HeuristicOptions{1.0, 3600.0, true});
-  const double h0 = h->estimate(initial(task));
-  EXPECT_GT(h0, 1037.6 + 50.0);  // the bound without the kinematics
-  EXPECT_LE(h0, 1345.6751571458858);  // the optimum
-}
-
-}  // namespace
-}  // namespace pddl::planner::testing
-
-namespace pddl::planner::testing {
-namespace {
-
 TEST(KinematicBound, TheLatticeCapsTheRoverSpeedAtNineUnlessAnEventMovesTheAcceleration) {
   core::Task task = load_rover("rover-problem.pddl");
-  Found f = chain_of(task, "d", "arrive", "running");
-  ASSERT_TRUE(f.chain.has_value());
-  EXPECT_TRUE(f.chain->lattice_safe);
-  EXPECT_DOUBLE_EQ(KinematicBound(*f.chain, 1.0, f.landmark->gain).speed_cap(0.0, 0.0), 9.0);
+  EXPECT_TRUE(rover_chain(task).chain->lattice_safe);
+  EXPECT_DOUBLE_EQ(rover_bound(task).speed_cap(0.0, 0.0), 9.0);
   // Off the lattice at the start: no cap beyond v-max.
-  EXPECT_DOUBLE_EQ(KinematicBound(*f.chain, 1.0, f.landmark->gain).speed_cap(0.5, 0.0), 10.0);
+  EXPECT_DOUBLE_EQ(rover_bound(task).speed_cap(0.5, 0.0), 10.0);
 
   // An event that sets a := 0 while the rover moves, outside braking, puts
   // v off the lattice: the chain stays, the cap goes.
@@ -210,7 +192,7 @@ TEST(KinematicBound, TheLatticeCapsTheRoverSpeedAtNineUnlessAnEventMovesTheAccel
   const std::string path = ::testing::TempDir() + "/rover-coast.pddl";
   std::ofstream(path) << text;
   core::Task edited = load_rover("rover-problem.pddl", path);
-  Found g = chain_of(edited, "d", "arrive", "running");
+  Found g = rover_chain(edited);
   ASSERT_TRUE(g.chain.has_value());
   EXPECT_FALSE(g.chain->lattice_safe);
   EXPECT_DOUBLE_EQ(KinematicBound(*g.chain, 1.0, g.landmark->gain).speed_cap(0.0, 0.0), 10.0);

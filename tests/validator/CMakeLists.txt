@@ -1,10 +1,7 @@
 pddl_add_test(validator_plan_reader_test SOURCES plan_reader_test.cc LIBS pddl_validator)
 pddl_add_test(validator_trace_test SOURCES trace_test.cc LIBS pddl_validator)
 pddl_add_test(validator_report_test SOURCES report_test.cc LIBS pddl_validator)
-pddl_add_test(validator_check_test SOURCES check_test.cc LIBS pddl_validator)
-add_dependencies(validator_check_test rover_power)
-target_compile_definitions(validator_check_test PRIVATE
-  ROVER_LIBRARY_DIR="$<TARGET_FILE_DIR:rover_power>")
+pddl_add_rover_test(validator_check_test SOURCES check_test.cc LIBS pddl_validator)
 pddl_add_test(validator_cli_test SOURCES validate_cli_test.cc LIBS nlohmann_json::nlohmann_json)
 add_dependencies(validator_cli_test validate)
 target_compile_definitions(validator_cli_test PRIVATE VALIDATE_EXE="$<TARGET_FILE:validate>")
