@@ -155,11 +155,12 @@ double DwellLandmark::resets_needed(const core::State& s, NumVarId x, double the
 double DwellLandmark::dwell_needed(const core::State& s, NumVarId x, double theta) const {
   const double resets = resets_needed(s, x, theta);
   if (resets <= 0.0) return 0.0;
-  const double per_reset = std::max(0.0, (threshold - entry) / rate);
-  const double first = s.atoms[dwell_mode.index()]
-                           ? std::max(0.0, (threshold - s.values[timer.index()]) / rate)
-                           : per_reset;
-  return one_dwell_per_reset ? first + (resets - 1.0) * per_reset : first;
+  const double first = dwell_left(s);
+  return one_dwell_per_reset ? first + (resets - 1.0) * per_reset() : first;
+}
+
+double DwellLandmark::dwell_left(const core::State& s) const {
+  return s.atoms[dwell_mode.index()] ? std::max(0.0, (threshold - s.values[timer.index()]) / rate) : per_reset();
 }
 
 std::optional<DwellLandmark> find_dwell_landmark(const core::Task& task, NumVarId x, std::size_t action,

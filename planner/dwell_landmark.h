@@ -28,6 +28,7 @@
 // its cost (progress_bound.h). Any check failing means no landmark.
 #pragma once
 
+#include <algorithm>
 #include <optional>
 #include <vector>
 
@@ -52,6 +53,10 @@ struct DwellLandmark {
   // Resets of the companion still needed before the achiever, which needs
   // x >= theta, can apply from state s (0 when none is).
   double resets_needed(const core::State& s, core::NumVarId x, double theta) const;
+  // Dwell time each reset needs, and what is left of it in state s (in
+  // dwell_mode now: from its timer; otherwise a whole reset's).
+  double per_reset() const { return std::max(0.0, (threshold - entry) / rate); }
+  double dwell_left(const core::State& s) const;
   // Time still needed in dwell_mode before the achiever, which needs
   // x >= theta, can apply from state s.
   double dwell_needed(const core::State& s, core::NumVarId x, double theta) const;

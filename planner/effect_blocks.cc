@@ -43,8 +43,9 @@ bool durative_changes(const core::Task& task, core::NumVarId v) {
   return false;
 }
 
-bool is_var(const core::NumExpr& e, core::NumVarId v) {
-  return e.code.size() == 1 && e.code[0].op == core::Op::VAR && e.code[0].index == v.value();
+std::optional<core::NumVarId> single_fluent(const core::NumExpr& e) {
+  if (e.code.size() != 1 || e.code[0].op != core::Op::VAR) return std::nullopt;
+  return core::NumVarId(e.code[0].index);
 }
 
 }  // namespace pddl::planner

@@ -2,6 +2,7 @@
 // time: what the dwell landmark and the kinematic bound check, step by step.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "core/task.h"
@@ -32,7 +33,7 @@ bool rate_of(const core::Process& p, core::NumVarId v, const core::NumExpr*& out
 // Does some durative action change v continuously?
 bool durative_changes(const core::Task& task, core::NumVarId v);
 
-// Is e exactly the fluent v (one VAR instruction)?
-bool is_var(const core::NumExpr& e, core::NumVarId v);
+// The fluent e is exactly (one VAR instruction), if it is one.
+std::optional<core::NumVarId> single_fluent(const core::NumExpr& e);
 
 }  // namespace pddl::planner

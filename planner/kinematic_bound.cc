@@ -42,17 +42,14 @@ bool unconditional(const core::EffectSet& e) { return e.condition.kind == Condit
 
 // `lhs >= rhs` (or `rhs <= lhs`) between two single fluents: fills them.
 bool fluent_at_least(const core::Comparison& cmp, NumVarId& big, NumVarId& small) {
-  auto var = [](const core::NumExpr& e) {
-    return e.code.size() == 1 && e.code[0].op == core::Op::VAR ? e.code[0].index : -1;
-  };
-  std::int32_t l = var(cmp.lhs), r = var(cmp.rhs);
-  if (l < 0 || r < 0) return false;
+  const auto l = single_fluent(cmp.lhs), r = single_fluent(cmp.rhs);
+  if (!l || !r) return false;
   if (cmp.op == core::CmpOp::GE || cmp.op == core::CmpOp::GT) {
-    big = NumVarId(l), small = NumVarId(r);
+    big = *l, small = *r;
     return true;
   }
   if (cmp.op == core::CmpOp::LE || cmp.op == core::CmpOp::LT) {
-    big = NumVarId(r), small = NumVarId(l);
+    big = *r, small = *l;
     return true;
   }
   return false;
@@ -107,8 +104,9 @@ std::optional<KinematicChain> find_kinematic_chain(const core::Task& task, NumVa
     const core::NumExpr* r = nullptr;
     if (!rate_of(p, x, r)) return std::nullopt;
     if (!r) continue;
-    if (r->code.size() != 1 || r->code[0].op != core::Op::VAR) return std::nullopt;
-    NumVarId vi(r->code[0].index);
+    const auto f = single_fluent(*r);
+    if (!f) return std::nullopt;
+    const NumVarId vi = *f;
     if (v && *v != vi) return std::nullopt;
     v = vi;
   }
@@ -130,8 +128,9 @@ std::optional<KinematicChain> find_kinematic_chain(const core::Task& task, NumVa
     const core::NumExpr* r = nullptr;
     if (!rate_of(p, *v, r)) return std::nullopt;
     if (!r) continue;
-    if (r->code.size() != 1 || r->code[0].op != core::Op::VAR) return std::nullopt;
-    NumVarId ai(r->code[0].index);
+    const auto f = single_fluent(*r);
+    if (!f) return std::nullopt;
+    const NumVarId ai = *f;
     if (a && *a != ai) return std::nullopt;
     a = ai;
   }

@@ -157,7 +157,6 @@ double ProgressBound::in_order(std::size_t ci, std::size_t g, std::size_t k, con
   auto& kin = kinematic_[ci][g][k];
   const auto& lm = dwell_[ci][g][k];
   if (!kin || !lm || !std::isfinite(theta) || prof.slices.empty()) return 0.0;
-  const double per_reset = std::max(0.0, (lm->threshold - lm->entry) / lm->rate);
   auto& schedule = schedules_[ci][g][k];
   if (!schedule) {
     SliceRates rates;
@@ -173,11 +172,11 @@ double ProgressBound::in_order(std::size_t ci, std::size_t g, std::size_t k, con
     }
     const double most = kinematic_progress_[ci][g][k];
     const int pairs = static_cast<int>(std::ceil(most / lm->gain));
-    schedule.emplace(std::move(rates), *kin, lm->gain, per_reset, most, pairs);
+    schedule.emplace(std::move(rates), *kin, lm->gain, lm->per_reset(), most, pairs);
   }
   const int resets = static_cast<int>(lm->resets_needed(s, candidates_[ci].x, theta));
   const bool in_dwell = s.atoms[lm->dwell_mode.index()];
-  const double left = in_dwell ? std::max(0.0, (lm->threshold - s.values[lm->timer.index()]) / lm->rate) : 0.0;
+  const double left = in_dwell ? lm->dwell_left(s) : 0.0;
   const double cap = constraint_box_[lm->companion.index()].hi - s.values[lm->companion.index()];
   return schedule->estimate(s, s.time, progress, resets, cap, in_dwell, left);
 }

@@ -49,24 +49,19 @@ StretchSchedule::StretchSchedule(SliceRates rates, KinematicBound& kinematics, d
   const std::size_t P = progress_cells_;
   const std::size_t lag = static_cast<std::size_t>(std::floor(dwell_ / w + 1e-9));
   const std::size_t rows = (n + kStride - 1) / kStride;
-  best_.assign(max_resets_ + 1, std::vector<double>(rows * P, kInf));
+  best_.assign(std::max<std::size_t>(max_resets_, 1) + 1, std::vector<double>(rows * P, kInf));
   if (lag < kStride) {
     // A dwell shorter than a row of slices: nothing is known beyond "no pairs".
     for (std::size_t row = 0; row < rows; ++row) best_[0][row * P] = 0.0;
     return;
   }
-  auto at = [&](std::size_t j, std::size_t s, std::size_t r) -> double {
-    if (s >= n) return j == 0 && r == 0 ? 0.0 : kInf;  // the deadline: only nothing left is fine
-    return best_[j][(s / kStride) * P + r];
-  };
   // Slices from a stretch's start to its earliest end, per cell.
-  std::vector<std::size_t> lag_of(stretch_cells_);
+  lag_of_.resize(stretch_cells_);
   for (std::size_t i = 0; i < stretch_cells_; ++i) {
     const double t = rest_time_[i] / w;
-    lag_of[i] = std::isfinite(t) ? static_cast<std::size_t>(std::floor(t)) : n;
+    lag_of_[i] = std::isfinite(t) ? static_cast<std::size_t>(std::floor(t)) : n;
   }
-  const std::size_t deepest = std::max<std::size_t>(max_resets_, 1);
-  if (best_.size() < deepest + 1) best_.resize(deepest + 1, std::vector<double>(rows * P, kInf));
+  const std::size_t deepest = best_.size() - 1;
   for (std::size_t row = rows; row-- > 0;) {
     const std::size_t s = row * kStride;
     const double dwell = dwell_cost(s, dwell_);
@@ -74,23 +69,7 @@ StretchSchedule::StretchSchedule(SliceRates rates, KinematicBound& kinematics, d
     for (std::size_t j = deepest; j >= 1; --j) {
       double* out = &best_[j][row * P];
       if (!std::isfinite(dwell) || go >= n) continue;  // stays +inf
-      const double* cost = &cost_[go * stretch_cells_];
-      const std::size_t more = std::max<std::size_t>(j - 1, 1);  // pairs after a stretch that leaves progress
-      for (std::size_t r = 0; r < P; ++r) {
-        double least = kInf;
-        // The stretch covers [i, i + 1) cells, less than r: the rest is for
-        // at least `more` pairs after it.
-        const std::size_t top = std::min(r, stretch_cells_);
-        for (std::size_t i = 0; i < top; ++i) {
-          if (!std::isfinite(cost[i])) break;  // longer stretches only end later
-          const std::size_t end = go + lag_of[i];
-          if (end >= n) break;                 // no time for the pairs after it
-          least = std::min(least, cost[i] + best_[more][(end / kStride) * P + (r - i - 1)]);
-        }
-        // Or all of it: at least r cells, as cheap as exactly r.
-        if (r < stretch_cells_ && std::isfinite(cost[r])) least = std::min(least, cost[r] + at(j - 1, go + lag_of[r], 0));
-        out[r] = dwell + least;
-      }
+      for (std::size_t r = 0; r < P; ++r) out[r] = dwell + stretch_then(go, r, j);
     }
     // At least no pairs: nothing if nothing is left, else at least one.
     best_[0][row * P] = 0.0;
@@ -98,34 +77,29 @@ StretchSchedule::StretchSchedule(SliceRates rates, KinematicBound& kinematics, d
   }
 }
 
+double StretchSchedule::stretch_then(std::size_t go, std::size_t r, std::size_t j) const {
+  const std::size_t n = slices(), P = progress_cells_;
+  const double* cost = &cost_[go * stretch_cells_];
+  const std::vector<double>& rest = best_[std::max<std::size_t>(j - 1, 1)];  // pairs after a stretch that leaves progress
+  double least = kInf;
+  // The stretch covers [i, i + 1) cells, less than r: the rest is for at
+  // least max(j - 1, 1) pairs after it.
+  const std::size_t top = std::min(r, stretch_cells_);
+  for (std::size_t i = 0; i < top; ++i) {
+    if (!std::isfinite(cost[i])) break;  // longer stretches only end later
+    const std::size_t end = go + lag_of_[i];
+    if (end >= n) break;                 // no time for the pairs after it
+    least = std::min(least, cost[i] + rest[(end / kStride) * P + (r - i - 1)]);
+  }
+  // Or all of it: at least r cells, as cheap as exactly r.
+  if (r < stretch_cells_ && std::isfinite(cost[r])) least = std::min(least, cost[r] + later(j - 1, go + lag_of_[r], 0));
+  return least;
+}
+
 double StretchSchedule::dwell_cost(std::size_t start, double seconds) const {
   const std::size_t end = start + static_cast<std::size_t>(std::floor(seconds / rates_.width + 1e-9));
   if (end > slices()) return kInf;
   return dwell_prefix_[end] - dwell_prefix_[start];
-}
-
-double StretchSchedule::stretch_cost(std::size_t start, const std::vector<double>& env, double length,
-                                     double time) const {
-  if (!(length > 0.0)) return 0.0;
-  const std::size_t n = slices();
-  // Progress placed as early as the envelope allows: unit costs kappa and
-  // gamma[j] summed along it.
-  double by_kappa = 0.0, before = 0.0;
-  std::array<double, kRateLines> by_gamma{};
-  for (std::size_t m = 0;; ++m) {
-    if (start + m >= n || m >= env.size()) return kInf;  // not before the deadline
-    const double x = std::min(length, env[m]);
-    by_kappa += rates_.kappa[start + m] * (x - before);
-    for (std::size_t j = 0; j < kRateLines; ++j) by_gamma[j] += rates_.gamma[j][start + m] * (x - before);
-    before = x;
-    if (x >= length) break;
-  }
-  const std::size_t end = start + static_cast<std::size_t>(std::floor(time / rates_.width));
-  if (end > n) return kInf;
-  double best = by_kappa;
-  for (std::size_t j = 0; j < kRateLines; ++j)
-    best = std::max(best, alpha_prefix_[j][end] - alpha_prefix_[j][start] + by_gamma[j]);
-  return best;
 }
 
 void StretchSchedule::stretch_costs(std::size_t start, const std::vector<double>& env, const std::vector<double>& times,
@@ -180,19 +154,8 @@ double StretchSchedule::estimate(const core::State& s, double now, double progre
     const double dwell = dwell_cost(here, dwell_left);
     const std::size_t go = here + static_cast<std::size_t>(std::floor(dwell_left / w + 1e-9));
     if (!std::isfinite(dwell) || go >= n) return kInf;
-    double least = kInf;
-    const std::size_t r = static_cast<std::size_t>(std::max<std::ptrdiff_t>(0, need));
-    for (std::size_t i = 0; i < r && i < stretch_cells_ && k > 1; ++i) {
-      const double c = cost_[go * stretch_cells_ + i];
-      if (!std::isfinite(c)) break;
-      const std::size_t end = go + static_cast<std::size_t>(std::floor(rest_time_[i] / w));
-      least = std::min(least, dwell + c + later(k - 1, end, static_cast<std::ptrdiff_t>(r - i - 1)));
-    }
-    if (r < stretch_cells_) {
-      const double c = cost_[go * stretch_cells_ + r];
-      const std::size_t end = go + static_cast<std::size_t>(std::floor(rest_time_[r] / w));
-      if (std::isfinite(c)) least = std::min(least, dwell + c + later(k - 1, end, 0));
-    }
+    const std::size_t r = std::min<std::size_t>(progress_cells_ - 1, static_cast<std::size_t>(std::max<std::ptrdiff_t>(0, need)));
+    const double least = dwell + stretch_then(go, r, k);
     return least;
   }
   // The current stretch, then k (or more) pairs. If it covers less than
@@ -226,7 +189,12 @@ double StretchSchedule::estimate(const core::State& s, double now, double progre
   // Or all of the progress in the current stretch.
   if (progress <= first_cap) {
     const double t = kinematics_.current_time(s, progress);
-    const double c = std::isfinite(t) ? stretch_cost(here, env, progress, t) : kInf;
+    double c = kInf;
+    if (std::isfinite(t)) {
+      const std::vector<double> ends{0.0, t};
+      stretch_costs(here, env, ends, 2, costs_, progress);  // lengths 0 and the progress
+      c = costs_[1];
+    }
     if (std::isfinite(c)) least = std::min(least, c + later(k, here + static_cast<std::size_t>(std::floor(t / w)), 0));
   }
   return least;

@@ -61,14 +61,17 @@ class StretchSchedule {
 
  private:
   std::size_t slices() const { return rates_.kappa.size(); }
-  // Cost of a stretch over the slices from `start`, its progress envelope
-  // `env` (entry m: progress by the end of slice start + m), for progress
-  // `length` lasting at least `time` seconds; +inf past the deadline.
-  double stretch_cost(std::size_t start, const std::vector<double>& env, double length, double time) const;
-  // The same for every length i * spacing, i < cells, with times[i] seconds.
+  // Cost of a stretch over the slices from `start`, with progress envelope
+  // `env` (entry m: progress by the end of slice start + m), for every length
+  // i * spacing, i < cells, lasting at least times[i] seconds; +inf past the
+  // deadline.
   void stretch_costs(std::size_t start, const std::vector<double>& env, const std::vector<double>& times,
                      std::size_t cells, std::vector<double>& out, double spacing) const;
   double dwell_cost(std::size_t start, double seconds) const;
+  // A stretch from rest starting at slice go covering r cells, then at least
+  // j - 1 more pairs (at least one more while progress is left). Reads rows
+  // of best_ after go's only.
+  double stretch_then(std::size_t go, std::size_t r, std::size_t j) const;
   // Least cost of at least `resets` pairs from slice, covering cells.
   double later(std::size_t resets, std::size_t slice, std::ptrdiff_t cells) const;
 
@@ -83,6 +86,7 @@ class StretchSchedule {
   std::array<std::vector<double>, kRateLines> alpha_prefix_;      // the same per line
   std::vector<double> times_, costs_;                             // scratch of estimate()
   std::vector<double> rest_time_;                    // per cell: T from rest
+  std::vector<std::size_t> lag_of_;                  // per cell: slices of rest_time_
   std::vector<double> rest_env_;                     // progress envelope from rest, per slice
   // cost_[slice * stretch_cells_ + i]: a stretch from rest starting at the slice, i cells.
   std::vector<double> cost_;

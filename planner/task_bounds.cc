@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "planner/affine.h"
+#include "planner/effect_blocks.h"
 #include "planner/mutex_groups.h"
 #include "planner/variable_roles.h"
 
@@ -14,14 +15,6 @@ namespace {
 
 using core::Condition;
 using core::Op;
-
-bool is_single_var(const core::NumExpr& e, std::int32_t& var) {
-  if (e.code.size() == 1 && e.code[0].op == Op::VAR) {
-    var = e.code[0].index;
-    return true;
-  }
-  return false;
-}
 
 bool is_constant(const core::NumExpr& e, double& value) {
   if (e.code.size() == 1 && e.code[0].op == Op::CONST) {
@@ -41,8 +34,10 @@ void collect_bounds(const Condition& c, std::vector<Interval>& box) {
   std::int32_t x = -1;
   double v = 0.0;
   core::CmpOp op = c.comparison.op;
-  if (is_single_var(c.comparison.lhs, x) && is_constant(c.comparison.rhs, v)) {
-  } else if (is_single_var(c.comparison.rhs, x) && is_constant(c.comparison.lhs, v)) {
+  if (auto f = single_fluent(c.comparison.lhs); f && is_constant(c.comparison.rhs, v)) {
+    x = f->value();
+  } else if (auto g = single_fluent(c.comparison.rhs); g && is_constant(c.comparison.lhs, v)) {
+    x = g->value();
     // c op x  is  x op' c
     switch (op) {
       case core::CmpOp::LT: op = core::CmpOp::GT; break;

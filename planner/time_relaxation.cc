@@ -1,5 +1,6 @@
 #include "planner/time_relaxation.h"
 
+#include "planner/effect_blocks.h"
 #include "planner/task_bounds.h"
 #include "planner/variable_roles.h"
 
@@ -18,14 +19,6 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr int kMaxClosureRounds = 16;
 constexpr int kMaxEnclosureRounds = 4;
 
-bool is_single_var(const core::NumExpr& e, std::int32_t& var) {
-  if (e.code.size() == 1 && e.code[0].op == Op::VAR) {
-    var = e.code[0].index;
-    return true;
-  }
-  return false;
-}
-
 }  // namespace
 
 TimeRelaxationHeuristic::TimeRelaxationHeuristic(const core::Task& task,
@@ -35,13 +28,12 @@ TimeRelaxationHeuristic::TimeRelaxationHeuristic(const core::Task& task,
   if (!task.metric) {
     metric_kind_ = MetricKind::TIME;  // the search minimises total time then
   } else if (task.metric->minimize) {
-    std::int32_t x = -1;
     const auto& code = task.metric->expr.code;
     if (code.size() == 1 && code[0].op == Op::TIME) {
       metric_kind_ = MetricKind::TIME;
-    } else if (is_single_var(task.metric->expr, x)) {
+    } else if (auto x = single_fluent(task.metric->expr)) {
       metric_kind_ = MetricKind::ACCUMULATOR;
-      accumulator_ = core::NumVarId(x);
+      accumulator_ = *x;
     }
   }
 

@@ -4,6 +4,7 @@
 #include <map>
 #include <optional>
 
+#include "planner/effect_blocks.h"
 #include "planner/interval.h"
 #include "planner/task_bounds.h"
 
@@ -207,9 +208,8 @@ TimeShift find_time_shift(const core::Task& task, const VariableRoles& roles, do
   if (task.metric) {
     const auto& code = task.metric->expr.code;
     if (!task.metric->minimize) return off("the metric is maximised");
-    if (code.size() == 1 && code[0].op == Op::VAR &&
-        roles.role[static_cast<std::size_t>(code[0].index)] == VarRole::METRIC_ONLY) {
-      accumulator = code[0].index;
+    if (auto f = single_fluent(task.metric->expr); f && roles.role[f->index()] == VarRole::METRIC_ONLY) {
+      accumulator = f->value();
     } else if (!(code.size() == 1 && code[0].op == Op::TIME)) {
       return off("the metric is not an accumulator or total-time");
     }
