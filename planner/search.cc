@@ -88,7 +88,9 @@ class Search {
 
  private:
   double path_metric(const core::State& s) const;
-  bool dominates(std::int32_t stored, double g, const core::State& s) const;
+  // `value(x)` gives the candidate's fluent x; only dominance fluents are read.
+  template <class Value>
+  bool dominates(std::int32_t stored, double g, double time, const Value& value) const;
   bool goal_at_a_happening(std::int32_t id) const;
   void consider(std::int32_t parent, const Label& label, const core::State& s, bool ends_now);
   bool out_of_budget(SearchResult& result);
@@ -137,25 +139,26 @@ double Search::path_metric(const core::State& s) const {
 // past the level where that fluent no longer matters at its time
 // (safe_levels.h). With time-shift dominance (time_shift.h) equal keys may
 // come at different times, and the stored state must be no later.
-bool Search::dominates(std::int32_t stored, double g, const core::State& s) const {
-  if (nodes_[static_cast<std::size_t>(stored)].g > g + 1e-12) return false;
+template <class Value>
+bool Search::dominates(std::int32_t stored, double g, double time, const Value& value) const {
+  const NodeInfo& node = nodes_[static_cast<std::size_t>(stored)];
+  if (node.g > g + 1e-12) return false;
   StateId id(stored);
-  double kept_time = s.time;
+  double kept_time = time;
   if (shift_.enabled) {
-    kept_time = registry_.time_of(id);
-    if (kept_time > s.time + 1e-9) return false;
+    kept_time = node.time;
+    if (kept_time > time + 1e-9) return false;
   }
   for (std::size_t x = 0; x < roles_.role.size(); ++x) {
-    double v = s.values[x];
     switch (roles_.role[x]) {
       case VarRole::HIGHER_BETTER: {
         double kept = registry_.value(id, core::NumVarId(static_cast<std::int32_t>(x)));
-        if (kept < v && !safe_.safe(x, kept, kept_time)) return false;
+        if (kept < value(x) && !safe_.safe(x, kept, kept_time)) return false;
         break;
       }
       case VarRole::LOWER_BETTER: {
         double kept = registry_.value(id, core::NumVarId(static_cast<std::int32_t>(x)));
-        if (kept > v && !safe_.safe(x, kept, kept_time)) return false;
+        if (kept > value(x) && !safe_.safe(x, kept, kept_time)) return false;
         break;
       }
       default: break;
@@ -178,7 +181,7 @@ void Search::consider(std::int32_t parent, const Label& label, const core::State
   if (parent >= 0 && g < parent_g_ - 1e-9) negative_ = true;
   registry_.pack(s);
   for (StateId r = registry_.find_packed(); r.valid(); r = registry_.next_same_key(r)) {
-    if (!nodes_[r.index()].dead && dominates(r.value(), g, s)) {
+    if (!nodes_[r.index()].dead && dominates(r.value(), g, s.time, [&](std::size_t x) { return s.values[x]; })) {
       ++stats_.dominated;
       return;
     }
@@ -199,9 +202,9 @@ void Search::consider(std::int32_t parent, const Label& label, const core::State
   for (StateId r = registry_.next_same_key(id); r.valid(); r = registry_.next_same_key(r)) {
     NodeInfo& other = nodes_[r.index()];
     if (other.dead || other.g < g) continue;
-    core::State tmp;
-    registry_.unpack_tail(r, tmp);
-    if (dominates(id.value(), other.g, tmp)) other.dead = true;
+    // Read straight from the record: only its time and dominance fluents count.
+    auto stored = [&](std::size_t x) { return registry_.value(r, core::NumVarId(static_cast<std::int32_t>(x))); };
+    if (dominates(id.value(), other.g, other.time, stored)) other.dead = true;
   }
   bool greedy = options_.mode == SearchMode::SATISFICING;
   open_.push({greedy ? h : g + h, greedy ? g : h, seq_++, id.value()});

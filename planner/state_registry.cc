@@ -152,23 +152,6 @@ void StateRegistry::unpack_words(const std::vector<std::uint64_t>& w, std::uint3
   unpack_from(w.data(), key_words, out);
 }
 
-void StateRegistry::unpack_tail(StateId id, core::State& out) const {
-  if (!compact_) {
-    unpack(id, out);
-    return;
-  }
-  const Record& r = records_[id.index()];
-  const std::uint64_t* w = pool_.data() + r.offset;
-  out.time = from_bits(w[r.key_words]);
-  out.atoms.clear();
-  out.running.clear();
-  out.fired_now.clear();
-  out.values.assign(task_.numvar_names.size(), std::numeric_limits<double>::quiet_NaN());
-  for (std::size_t x = 0; x < out.values.size(); ++x) {
-    if (tail_slot_[x] >= 0) out.values[x] = from_bits(w[r.key_words + 1 + static_cast<std::size_t>(tail_slot_[x])]);
-  }
-}
-
 double StateRegistry::omission_probability() const {
   if (!compact_) return 0.0;
   const double n = static_cast<double>(records_.size());
@@ -216,11 +199,6 @@ double StateRegistry::value(StateId id, core::NumVarId var) const {
   // Exact KEY fluents sit at the end of the key.
   std::size_t key_base = r.key_words - key_vars_.size();
   return from_bits(w[key_base + static_cast<std::size_t>(key_slot_[var.index()])]);
-}
-
-double StateRegistry::time_of(StateId id) const {
-  const Record& r = records_[id.index()];
-  return from_bits(pool_[r.offset + (tail_first_ ? r.key_words : 0)]);
 }
 
 std::size_t StateRegistry::pending_growth_bytes() const {

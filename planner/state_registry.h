@@ -26,7 +26,7 @@
 // omission). With n records the chance of any such collision is at most
 // n (n - 1) / 2^65. A compacted record cannot be unpacked whole; the search
 // keeps full copies of the states it has yet to expand (full_words) and
-// reads stored records only through the tail (unpack_tail).
+// reads stored records only through the tail (value()).
 #pragma once
 
 #include <cstdint>
@@ -62,9 +62,6 @@ class StateRegistry {
 
   // Not for compacted records (see above).
   void unpack(StateId id, core::State& out) const;
-  // Time and the tail fluents (dominance, metric, shifted) of a record; the
-  // other fluents are NaN and the atoms are left empty when compacted.
-  void unpack_tail(StateId id, core::State& out) const;
   // The packed scratch state, whole, and a state from such words.
   std::vector<std::uint64_t> full_words() const { return scratch_; }
   std::uint32_t full_key_words() const { return scratch_key_words_; }
@@ -75,7 +72,6 @@ class StateRegistry {
   double omission_probability() const;
   // The exact value of fluent `var` in record `id`.
   double value(StateId id, core::NumVarId var) const;
-  double time_of(StateId id) const;
 
   std::size_t size() const { return records_.size(); }
   // Bytes held by the pool, the record table and the hash slots.
