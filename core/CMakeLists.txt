@@ -1,26 +1,18 @@
-# core/: what a PDDL+ text means. Depends on parser/ only.
-add_library(pddl_core
-  expression.cc
-  describe.cc
-  integrator.cc
-  sim_eval.cc
-  simulator.cc
-  taylor.cc
-  time_passing.cc
-  external.cc
-  ground_compile.cc
-  ground_effects.cc
-  ground_reach.cc
-  grounder.cc
-  load.cc
-  replay.cc
-  typecheck.cc
-  typecheck_declare.cc
-  typecheck_symbols.cc
-)
-target_include_directories(pddl_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(pddl_core PUBLIC pddl_parser ${CMAKE_DL_LIBS})
+# core/: what a PDDL+ text means. Depends on parser/ only. One library per
+# folder, each declaring what it needs, so that a layering mistake inside
+# core fails at link time too:
+#   task/       the grounded task, states, compiled expressions, tolerances
+#   typecheck/  symbols and types of a parsed domain and problem (parser/)
+#   ground/     grounding into a Task, external functions (typecheck/, task/)
+#   sim/        the one simulator, its integrators, plan replay (task/)
+#   load/       files to Task in one call, exit codes, CLI glue (ground/)
+add_subdirectory(task)
+add_subdirectory(typecheck)
+add_subdirectory(ground)
+add_subdirectory(sim)
+add_subdirectory(load)
 
-# Where the project's own external-function libraries are built (domains/),
-# searched last, so that `planner` finds them without flags.
-target_compile_definitions(pddl_core PRIVATE PDDL_DEFAULT_EXTERNAL_DIR="${CMAKE_BINARY_DIR}/domains")
+# Everything core offers, for the planner, the validator and the tests.
+add_library(pddl_core INTERFACE)
+target_link_libraries(pddl_core INTERFACE pddl_core_task pddl_core_typecheck pddl_core_ground
+  pddl_core_sim pddl_core_load)

@@ -7,11 +7,11 @@
 // The physical constants are arguments rather than compiled-in numbers, so a
 // problem that changes the vehicle (its mass, say) changes the power too.
 // The interval extension lets the planner's heuristic bound the power over
-// ranges of speed and acceleration (core/external_abi.h).
+// ranges of speed and acceleration (core/ground/external_abi.h).
 #include <algorithm>
 #include <cmath>
 
-#include "core/external_abi.h"
+#include "core/ground/external_abi.h"
 
 PDDL_EXT_ABI_VERSION_FUNCTION
 

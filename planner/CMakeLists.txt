@@ -1,28 +1,21 @@
-# planner/: discretised search over core's transition function; `planner`.
-add_library(pddl_planner
-  variable_roles.cc
-  state_registry.cc
-  successors.cc
-  search.cc
-  heuristic.cc
-  interval.cc
-  mutex_groups.cc
-  time_relaxation.cc
-  progress_bound.cc
-  affine.cc
-  task_bounds.cc
-  safe_levels.cc
-  time_shift.cc
-  dwell_landmark.cc
-  effect_blocks.cc
-  kinematic_bound.cc
-  stretch_schedule.cc
-  plan_writer.cc
-  plan_report.cc
-  run.cc
-)
-target_include_directories(pddl_planner PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${XXHASH_INCLUDE_DIR})
-target_link_libraries(pddl_planner PUBLIC pddl_core PRIVATE nlohmann_json::nlohmann_json)
+# planner/: the discretised search over core's transition function; `planner`.
+# Each folder is a library that may use only the ones before it, so that a
+# heuristic cannot reach into the search and an analysis into neither
+# (tests/layout checks the #includes as well):
+#   analysis/    facts read off the grounded task once (task_facts.h)
+#   heuristics/  estimates of the cost to go, one to a file, and their factory
+#   search/      search algorithms, successors, the state registry, budgets
+#   output/      the plan for VAL, the report, statistics
+#   run.cc       the whole flow behind `planner`, main.cc its command line
+add_subdirectory(analysis)
+add_subdirectory(heuristics)
+add_subdirectory(search)
+add_subdirectory(output)
+
+add_library(pddl_planner run.cc)
+target_include_directories(pddl_planner PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(pddl_planner PUBLIC pddl_planner_output pddl_planner_search pddl_core
+  PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(planner main.cc)
 target_link_libraries(planner PRIVATE pddl_planner CLI11::CLI11)

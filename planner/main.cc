@@ -1,6 +1,6 @@
 // planner DOMAIN PROBLEM: cost-optimal planning on the discretised PDDL+
 // model, with the plan checked in continuous time before it is printed.
-// Exit codes: core/exit_codes.h (documented in the README).
+// Exit codes: core/load/exit_codes.h (documented in the README).
 #include <CLI/CLI.hpp>
 
 #include <cmath>
@@ -8,9 +8,9 @@
 #include <iostream>
 #include <sstream>
 
-#include "core/cli_main.h"
-#include "core/exit_codes.h"
-#include "core/load.h"
+#include "core/load/cli_main.h"
+#include "core/load/exit_codes.h"
+#include "core/load/load.h"
 #include "planner/run.h"
 
 int main(int argc, char** argv) {

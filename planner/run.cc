@@ -1,6 +1,6 @@
 #include "planner/run.h"
 
-#include "planner/task_bounds.h"
+#include "planner/analysis/task_bounds.h"
 
 #include <cmath>
 #include <limits>
@@ -9,12 +9,12 @@
 #include <ostream>
 #include <sstream>
 
-#include "core/exit_codes.h"
-#include "core/load.h"
-#include "core/tolerance.h"
-#include "planner/heuristic.h"
-#include "planner/plan_report.h"
-#include "planner/plan_writer.h"
+#include "core/load/exit_codes.h"
+#include "core/load/load.h"
+#include "core/task/tolerance.h"
+#include "planner/heuristics/heuristic.h"
+#include "planner/output/plan_report.h"
+#include "planner/output/plan_writer.h"
 
 namespace pddl::planner {
 
@@ -96,7 +96,7 @@ int run(const RunOptions& opt, std::ostream& out, std::ostream& err) {
   for (int round = 0; round <= opt.refine; ++round) {
     core::SimOptions sim_options;
     sim_options.ordering = core::Ordering::SEQUENTIAL;
-    // Looser than the validator's error control (core/tolerance.h).
+    // Looser than the validator's error control (core/task/tolerance.h).
     sim_options.integration.rtol = core::tol::kPlannerAdaptiveRtol;
     sim_options.integration.atol = core::tol::kPlannerAdaptiveRtol;
     core::Simulator sim(task, sim_options);

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "planner/search.h"
+#include "planner/search/search.h"
 
 namespace pddl::planner {
 
@@ -29,7 +29,7 @@ struct RunOptions {
   bool quiet = false;
 };
 
-// Returns the process exit code (core/exit_codes.h).
+// Returns the process exit code (core/load/exit_codes.h).
 int run(const RunOptions& options, std::ostream& out, std::ostream& err);
 
 }  // namespace pddl::planner

@@ -5,9 +5,9 @@
 #include <numeric>
 #include <unordered_set>
 
-#include "core/exit_codes.h"
-#include "core/expression.h"
-#include "core/tolerance.h"
+#include "core/load/exit_codes.h"
+#include "core/task/expression.h"
+#include "core/task/tolerance.h"
 #include "validator/trace.h"
 
 namespace pddl::validator {

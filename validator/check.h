@@ -21,9 +21,9 @@
 #include <string>
 #include <vector>
 
-#include "core/replay.h"
-#include "core/simulator.h"
-#include "core/task.h"
+#include "core/sim/replay.h"
+#include "core/sim/simulator.h"
+#include "core/task/task.h"
 #include "parser/diagnostics.h"
 #include "validator/plan.h"
 #include "validator/report.h"

@@ -1,7 +1,7 @@
 // validate DOMAIN PROBLEM PLAN: is this plan valid in continuous time, and
 // if not, what goes wrong first, when and by how much. Also writes the full
 // report as JSON, the fluents over time as CSV, and a plot.
-// Exit codes: core/exit_codes.h (0 valid, 7 invalid, 3 bad input, 2 usage).
+// Exit codes: core/load/exit_codes.h (0 valid, 7 invalid, 3 bad input, 2 usage).
 #include <CLI/CLI.hpp>
 
 #include <fstream>
@@ -10,10 +10,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/cli_main.h"
-#include "core/exit_codes.h"
-#include "core/load.h"
-#include "core/tolerance.h"
+#include "core/load/cli_main.h"
+#include "core/load/exit_codes.h"
+#include "core/load/load.h"
+#include "core/task/tolerance.h"
 #include "validator/check.h"
 #include "validator/plan_reader.h"
 #include "validator/plot_plan.h"

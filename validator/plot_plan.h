@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "core/task.h"
+#include "core/task/task.h"
 #include "validator/check.h"
 #include "validator/trace.h"
 

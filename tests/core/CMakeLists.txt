@@ -1,24 +1,4 @@
-# core/ tests.
-pddl_add_test(core_sim_integrator_test SOURCES sim_integrator_test.cc LIBS pddl_core)
-pddl_add_test(core_sim_rules_test SOURCES sim_rules_test.cc LIBS pddl_core)
-pddl_add_test(core_sim_time_test SOURCES sim_time_test.cc LIBS pddl_core)
-pddl_add_test(core_sim_rover_test SOURCES sim_rover_test.cc LIBS pddl_core)
-pddl_add_test(core_sim_property_test SOURCES sim_property_test.cc LIBS pddl_core)
-pddl_add_test(core_sim_rover_pddl_test SOURCES sim_rover_pddl_test.cc LIBS pddl_core)
-add_dependencies(core_sim_rover_pddl_test rover_power)
-target_compile_definitions(core_sim_rover_pddl_test PRIVATE PDDL_DOMAINS_BUILD_DIR="${CMAKE_BINARY_DIR}/domains")
-# Type checking, grounding, external functions (core_typecheck_test, core_ground_*).
-add_library(pddl_ext_test SHARED ext_test_lib.c)
-target_include_directories(pddl_ext_test PRIVATE ${PROJECT_SOURCE_DIR})
-set_target_properties(pddl_ext_test PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/ext)
-add_library(pddl_ext_badabi SHARED ext_test_badabi.c)
-target_include_directories(pddl_ext_badabi PRIVATE ${PROJECT_SOURCE_DIR})
-set_target_properties(pddl_ext_badabi PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/ext)
-pddl_add_test(core_typecheck_test SOURCES typecheck_test.cc LIBS pddl_core)
-pddl_add_test(core_ground_test SOURCES ground_test.cc ground_compile_test.cc LIBS pddl_core)
-pddl_add_test(core_ground_external_test SOURCES ground_external_test.cc LIBS pddl_core)
-add_dependencies(core_ground_external_test pddl_ext_test pddl_ext_badabi)
-target_compile_definitions(core_ground_external_test PRIVATE
-  PDDL_EXT_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}/ext")
-pddl_add_rover_test(core_ground_corpus_test SOURCES ground_corpus_test.cc LIBS pddl_core)
-pddl_add_test(core_sim_zeno_test SOURCES sim_zeno_test.cc LIBS pddl_core)
+# core/ tests, one folder per core/ folder.
+add_subdirectory(typecheck)
+add_subdirectory(ground)
+add_subdirectory(sim)

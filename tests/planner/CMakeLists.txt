@@ -1,7 +1,7 @@
-# planner/ tests.
-pddl_add_test(planner_optimality_test SOURCES optimality_test.cc LIBS pddl_planner)
-pddl_add_rover_test(planner_model_test SOURCES model_test.cc LIBS pddl_planner)
-pddl_add_rover_test(planner_rover_test SOURCES rover_test.cc LIBS pddl_planner)
-pddl_add_rover_test(planner_dwell_landmark_test SOURCES dwell_landmark_test.cc LIBS pddl_planner)
-pddl_add_rover_test(planner_kinematic_bound_test SOURCES kinematic_bound_test.cc LIBS pddl_planner)
-pddl_add_rover_test(planner_stretch_schedule_test SOURCES stretch_schedule_test.cc LIBS pddl_planner)
+# planner/ tests, one folder per planner/ folder. The small exhaustive tasks
+# (shuttle.h, cart.h) and the helpers (planner_test_util.h, task_lookup.h)
+# are shared by all of them.
+add_subdirectory(analysis)
+add_subdirectory(heuristics)
+add_subdirectory(search)
+add_subdirectory(output)

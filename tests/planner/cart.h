@@ -2,7 +2,7 @@
 // commands change the acceleration by 1 at most once per second (a token
 // that a clock tick gives), driving 3 m since the last cooling brakes
 // automatically at jerk 1 and forces 2 s of cooling, and the goal must be
-// reached at rest. The kinematic bound (planner/kinematic_bound.h) applies,
+// reached at rest. The kinematic bound (planner/heuristics/kinematic_bound.h) applies,
 // and the task is small enough to enumerate exhaustively.
 #pragma once
 

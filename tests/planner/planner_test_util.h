@@ -12,11 +12,11 @@
 #include <string>
 #include <unordered_map>
 
-#include "core/simulator.h"
-#include "planner/heuristic.h"
-#include "planner/search.h"
-#include "planner/successors.h"
-#include "tests/core/ground_test_util.h"
+#include "core/sim/simulator.h"
+#include "planner/heuristics/heuristic.h"
+#include "planner/search/search.h"
+#include "planner/search/successors.h"
+#include "tests/core/ground/ground_test_util.h"
 
 namespace pddl::planner::testing {
 

@@ -1,9 +1,9 @@
 // A small rover for the planner tests: moving 3 m since the last cooling
 // forces a stop and 2 s of cooling before the goal distance can be finished
-// (a dwell landmark: planner/dwell_landmark.h). The energy rate grows with
-// the clock (time-shift dominance: planner/time_shift.h), and the battery is
+// (a dwell landmark: planner/analysis/dwell_landmark.h). The energy rate grows with
+// the clock (time-shift dominance: planner/analysis/time_shift.h), and the battery is
 // a dominance fluent that becomes safe as the deadline nears
-// (planner/safe_levels.h).
+// (planner/analysis/safe_levels.h).
 #pragma once
 
 #include <string>

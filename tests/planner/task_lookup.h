@@ -8,9 +8,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/load.h"
-#include "core/simulator.h"
-#include "planner/mutex_groups.h"
+#include "core/load/load.h"
+#include "core/sim/simulator.h"
+#include "planner/analysis/mutex_groups.h"
 
 namespace pddl::planner::testing {
 

@@ -12,7 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/load.h"
+#include "core/load/load.h"
 #include "validator/check.h"
 #include "validator/plan_reader.h"
 #include "validator/plot_plan.h"

@@ -1,0 +1,44 @@
+// A state of the PDDL+ simulation: what holds at one instant.
+//
+// Plain values, cheap to copy, compared with ==. The planner keeps many of
+// them; the simulator (simulator.h) moves one forward. For duplicate
+// detection hash atoms, values, running and next_timed_effect (and time if
+// it matters); fired_now is bookkeeping of the current instant only.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/task/ids.h"
+
+namespace pddl::core {
+
+// One running instance of a durative action, started at `start` with the
+// ?duration `duration`. Its end snap is due at end().
+struct RunningAction {
+  DurativeId action;
+  double start = 0.0;
+  double duration = 0.0;
+  double end() const { return start + duration; }
+  bool operator==(const RunningAction&) const = default;
+};
+
+struct State {
+  std::vector<bool> atoms;     // by AtomId, derived atoms included (kept up to date)
+  std::vector<double> values;  // by NumVarId; NaN = undefined
+  // Absolute time in seconds. advance(state, until) sets it to `until`
+  // exactly (never by accumulating steps), so a planner that passes
+  // until = tick * dt gets decision points without drift.
+  double time = 0.0;
+  std::vector<RunningAction> running;  // in start order
+  // Task::timed_effects is sorted by time: entries [0, next_timed_effect)
+  // have been applied.
+  std::uint32_t next_timed_effect = 0;
+  // Events that fired at `time` (an event may fire at most once per
+  // instant); cleared as soon as time moves on.
+  std::vector<EventId> fired_now;
+
+  bool operator==(const State&) const = default;
+};
+
+}  // namespace pddl::core

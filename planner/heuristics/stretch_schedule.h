@@ -1,0 +1,98 @@
+// A lower bound on the metric still to pay that keeps the order of a
+// journey with forced stops: drive, dwell, drive, dwell, ..., drive.
+//
+// The progress bound (progress_bound.h) places progress and dwell in the
+// cheapest time slices wherever they fit; it may put the whole journey's
+// progress first and every dwell last. But the progress after a reset
+// cannot start before the stretch before it has come to rest and the dwell
+// has ended, and no stretch can reach full speed at once (kinematic_bound.h).
+//
+// A plan from the current state is: the current stretch (progress l0, at
+// most first_cap), then k times a dwell of d seconds and a stretch from rest
+// (progress l_i, at most the gain). Each part starts no earlier than in the
+// schedule where every earlier part takes its least time (T(l) for a
+// stretch, d for a dwell). Slice rates are non-decreasing in time (suffix
+// minima), so each part costs at least what it would in that schedule:
+//  - a dwell: the sum of the dwell mode's least rate over its d seconds;
+//  - a stretch starting at sigma: its progress by sigma + u is at most the
+//    speed envelope's integral U(u), and a unit of progress in slice k costs
+//    at least kappa_k, so at least sum_k kappa_k (progress placed as early
+//    as U allows); or, by the slices' lines R >= alpha + gamma rho, at least
+//    alpha over its T(l) seconds plus gamma over its progress. The larger.
+// The bound is the least, over the split l0, l1, ..., of the sum: a dynamic
+// program over (start slice, progress left, resets left), precomputed for
+// the stretches from rest, with only the current stretch evaluated per
+// state. Every rounding (slice starts, progress cells) goes towards an
+// earlier start and less progress, so towards a smaller bound. The table
+// holds "at least j pairs", so plans that reset more often than they must
+// are covered too.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "core/task/state.h"
+#include "planner/heuristics/kinematic_bound.h"
+
+namespace pddl::planner {
+
+// Lines under the rate kept per slice (besides kappa, the line through 0).
+constexpr std::size_t kRateLines = 5;
+
+// Per slice of `width` seconds from time 0 to the deadline, suffix-minimised
+// lower bounds on the metric's rate: per unit of progress (kappa), per second
+// in the dwell mode (dwell), and lines R >= alpha[j] + gamma[j] rho.
+struct SliceRates {
+  double width = 0.25;
+  std::vector<double> kappa, dwell;
+  std::array<std::vector<double>, kRateLines> alpha, gamma;
+};
+
+class StretchSchedule {
+ public:
+  StretchSchedule(SliceRates rates, KinematicBound& kinematics, double gain, double dwell_seconds,
+                  double max_progress, int max_resets);
+
+  // From state s at time `now`: `progress` still to make, `resets` still
+  // needed, the current stretch making at most `first_cap`; `in_dwell` with
+  // `dwell_left` seconds of it to go. +inf: no schedule fits the deadline.
+  double estimate(const core::State& s, double now, double progress, int resets, double first_cap,
+                  bool in_dwell, double dwell_left);
+
+ private:
+  std::size_t slices() const { return rates_.kappa.size(); }
+  // Cost of a stretch over the slices from `start`, with progress envelope
+  // `env` (entry m: progress by the end of slice start + m), for every length
+  // i * spacing, i < cells, lasting at least times[i] seconds; +inf past the
+  // deadline.
+  void stretch_costs(std::size_t start, const std::vector<double>& env, const std::vector<double>& times,
+                     std::size_t cells, std::vector<double>& out, double spacing) const;
+  double dwell_cost(std::size_t start, double seconds) const;
+  // A stretch from rest starting at slice go covering r cells, then at least
+  // j - 1 more pairs (at least one more while progress is left). Reads rows
+  // of best_ after go's only.
+  double stretch_then(std::size_t go, std::size_t r, std::size_t j) const;
+  // Least cost of at least `resets` pairs from slice, covering cells.
+  double later(std::size_t resets, std::size_t slice, std::ptrdiff_t cells) const;
+
+  SliceRates rates_;
+  KinematicBound& kinematics_;
+  double gain_, dwell_;
+  double cell_ = 0.0;               // progress cell
+  std::size_t stretch_cells_ = 0;   // cells of one stretch (to the gain)
+  std::size_t progress_cells_ = 0;  // cells of the largest progress
+  std::size_t max_resets_ = 0;
+  std::vector<double> dwell_prefix_;                              // per slice boundary: sum of rate * width
+  std::array<std::vector<double>, kRateLines> alpha_prefix_;      // the same per line
+  std::vector<double> times_, costs_;                             // scratch of estimate()
+  std::vector<double> rest_time_;                    // per cell: T from rest
+  std::vector<std::size_t> lag_of_;                  // per cell: slices of rest_time_
+  std::vector<double> rest_env_;                     // progress envelope from rest, per slice
+  // cost_[slice * stretch_cells_ + i]: a stretch from rest starting at the slice, i cells.
+  std::vector<double> cost_;
+  // best_[j][row * progress_cells_ + r]: at least j dwell-and-stretch pairs
+  // from the row's slice, covering r cells (see the constructor).
+  std::vector<std::vector<double>> best_;
+};
+
+}  // namespace pddl::planner

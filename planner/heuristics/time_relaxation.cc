@@ -1,0 +1,391 @@
+#include "planner/heuristics/time_relaxation.h"
+
+#include "planner/analysis/effect_blocks.h"
+#include "planner/analysis/task_bounds.h"
+#include "planner/analysis/variable_roles.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace pddl::planner {
+
+namespace {
+
+using core::Condition;
+using core::Op;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr int kMaxClosureRounds = 16;
+constexpr int kMaxEnclosureRounds = 4;
+
+}  // namespace
+
+TimeRelaxationHeuristic::TimeRelaxationHeuristic(const core::Task& task,
+                                                 const HeuristicOptions& options, bool layers)
+    : task_(task), options_(options), layers_(layers) {
+  std::size_t n = task.numvar_names.size();
+  if (!task.metric) {
+    metric_kind_ = MetricKind::TIME;  // the search minimises total time then
+  } else if (task.metric->minimize) {
+    const auto& code = task.metric->expr.code;
+    if (code.size() == 1 && code[0].op == Op::TIME) {
+      metric_kind_ = MetricKind::TIME;
+    } else if (auto x = single_fluent(task.metric->expr)) {
+      metric_kind_ = MetricKind::ACCUMULATOR;
+      accumulator_ = *x;
+    }
+  }
+
+  constraint_box_ = constraint_box(task);
+
+  for (std::size_t p = 0; p < task.processes.size(); ++p)
+    surely_active_.push_back(task.processes[p].precondition.kind == Condition::Kind::TRUE);
+  clock_rate_ = clock_rates(task);
+
+  // Fluents whose box can matter: read by a condition, or by the change of
+  // one that is. Others (the rover's charge and cost) are not tracked in the
+  // boxes at all, which saves evaluating their (costly) rates every layer.
+  needed_.assign(n, false);
+  {
+    auto read = [&](const core::NumExpr& e) {
+      for (const core::Instr& in : e.code) {
+        if (in.op == Op::VAR) needed_[static_cast<std::size_t>(in.index)] = true;
+      }
+    };
+    auto cond = [&](const Condition& c, auto&& self) -> void {
+      if (c.kind == Condition::Kind::COMPARE) {
+        read(c.comparison.lhs);
+        read(c.comparison.rhs);
+      }
+      for (const Condition& k : c.kids) self(k, self);
+    };
+    auto sets = [&](const std::vector<core::EffectSet>& v) {
+      for (const auto& es : v) cond(es.condition, cond);
+    };
+    for (const auto& a : task.actions) { cond(a.precondition, cond); sets(a.effects); }
+    for (const auto& e : task.events) { cond(e.precondition, cond); sets(e.effects); }
+    for (const auto& p : task.processes) cond(p.precondition, cond);
+    for (const auto& d : task.durative_actions) {
+      cond(d.at_start, cond); cond(d.over_all, cond); cond(d.at_end, cond);
+      sets(d.start_effects); sets(d.end_effects);
+      for (const auto& c : d.duration) read(c.bound);
+    }
+    for (const auto& ax : task.axioms) cond(ax.body, cond);
+    cond(task.goal, cond);
+    // Whatever changes a needed fluent is needed too.
+    for (bool grew = true; grew;) {
+      grew = false;
+      std::vector<bool> before = needed_;
+      auto feed = [&](core::NumVarId target, const core::NumExpr& e) {
+        if (needed_[target.index()]) read(e);
+      };
+      auto feed_sets = [&](const std::vector<core::EffectSet>& v) {
+        for (const auto& es : v)
+          for (const auto& ne : es.numeric) feed(ne.var, ne.value);
+      };
+      for (const auto& a : task.actions) feed_sets(a.effects);
+      for (const auto& e : task.events) feed_sets(e.effects);
+      for (const auto& p : task.processes)
+        for (const auto& r : p.rates) feed(r.var, r.rate);
+      for (const auto& d : task.durative_actions) {
+        feed_sets(d.start_effects);
+        feed_sets(d.end_effects);
+        for (const auto& r : d.continuous) feed(r.var, r.rate);
+      }
+      for (const auto& te : task.timed_effects)
+        for (const auto& ne : te.effect.numeric) feed(ne.var, ne.value);
+      grew = needed_ != before;
+    }
+  }
+
+  // The mode group: one whose members decide which accumulator processes run.
+  groups_ = find_exactly_one_groups(task);
+  if (metric_kind_ == MetricKind::ACCUMULATOR) {
+    for (std::size_t g = 0; g < groups_.size() && mode_group_ < 0; ++g) {
+      bool covers = true;
+      for (const auto& proc : task.processes) {
+        bool writes = std::any_of(proc.rates.begin(), proc.rates.end(),
+                                  [&](const auto& r) { return r.var == accumulator_; });
+        if (!writes || proc.precondition.kind == Condition::Kind::TRUE) continue;
+        bool some = std::any_of(groups_[g].begin(), groups_[g].end(), [&](core::AtomId m) {
+          return implied_by(proc.precondition, m);
+        });
+        covers = covers && some;
+      }
+      if (covers) mode_group_ = static_cast<int>(g);
+    }
+    const AtomGroup* modes = mode_group_ >= 0 ? &groups_[static_cast<std::size_t>(mode_group_)] : nullptr;
+    progress_.emplace(task, accumulator_, modes, constraint_box_, clock_rate_, options.horizon, options.dt);
+  }
+}
+
+bool TimeRelaxationHeuristic::implied_by(const Condition& c, core::AtomId atom) const {
+  switch (c.kind) {
+    case Condition::Kind::TRUE: return true;
+    case Condition::Kind::ATOM: return c.atom == atom;
+    case Condition::Kind::AND:
+      return std::all_of(c.kids.begin(), c.kids.end(),
+                         [&](const Condition& k) { return implied_by(k, atom); });
+    case Condition::Kind::OR:
+      return std::any_of(c.kids.begin(), c.kids.end(),
+                         [&](const Condition& k) { return implied_by(k, atom); });
+    default: return false;
+  }
+}
+
+bool TimeRelaxationHeuristic::possible(const Condition& c) {
+  switch (c.kind) {
+    case Condition::Kind::TRUE: return true;
+    case Condition::Kind::FALSE: return false;
+    case Condition::Kind::ATOM: return can_true_[c.atom.index()];
+    case Condition::Kind::NOT_ATOM: return can_false_[c.atom.index()];
+    case Condition::Kind::COMPARE: {
+      IntervalContext ctx{box_, Interval::everything(), Interval::everything(), &task_.externals};
+      Interval l = evaluate_interval(c.comparison.lhs, ctx, scratch_);
+      Interval r = evaluate_interval(c.comparison.rhs, ctx, scratch_);
+      return possibly(l, c.comparison.op, r);
+    }
+    case Condition::Kind::AND:
+      for (const Condition& k : c.kids) {
+        if (!possible(k)) return false;
+      }
+      return true;
+    case Condition::Kind::OR:
+      for (const Condition& k : c.kids) {
+        if (possible(k)) return true;
+      }
+      return false;
+  }
+  return true;
+}
+
+void TimeRelaxationHeuristic::apply(const core::EffectSet& es, bool& changed) {
+  if (!possible(es.condition)) return;
+  for (core::AtomId a : es.adds) {
+    if (!can_true_[a.index()]) can_true_[a.index()] = changed = true;
+  }
+  for (core::AtomId a : es.dels) {
+    if (!can_false_[a.index()]) can_false_[a.index()] = changed = true;
+  }
+  IntervalContext ctx{box_, Interval::everything(), Interval::everything(), &task_.externals};
+  for (const core::NumericEffect& ne : es.numeric) {
+    std::size_t x = ne.var.index();
+    if (!needed_[x]) continue;
+    Interval v = evaluate_interval(ne.value, ctx, scratch_);
+    Interval b = box_[x];
+    switch (ne.op) {
+      case core::AssignOp::ASSIGN: b = hull(b, v); break;
+      // Applied as often as the relaxation likes: saturate.
+      case core::AssignOp::INCREASE:
+        if (v.hi > 0) b.hi = kInf;
+        if (v.lo < 0) b.lo = -kInf;
+        break;
+      case core::AssignOp::DECREASE:
+        if (v.hi > 0) b.lo = -kInf;
+        if (v.lo < 0) b.hi = kInf;
+        break;
+      case core::AssignOp::SCALE_UP:
+      case core::AssignOp::SCALE_DOWN:
+        if (!(v.lo == 1.0 && v.hi == 1.0)) b = Interval::everything();
+        break;
+    }
+    b = intersect(b, constraint_box_[x]);
+    if (!(b == box_[x])) {
+      box_[x] = b;
+      changed = true;
+    }
+  }
+}
+
+void TimeRelaxationHeuristic::closure(double time) {
+  bool changed = false;
+  while (next_timed_ < task_.timed_effects.size() &&
+         task_.timed_effects[next_timed_].time <= time + 1e-9) {
+    apply(task_.timed_effects[next_timed_].effect, changed);
+    ++next_timed_;
+  }
+  std::vector<Interval> before;
+  for (int round = 0; round < kMaxClosureRounds; ++round) {
+    changed = false;
+    if (round == kMaxClosureRounds - 1) before = box_;
+    for (const auto& a : task_.actions) {
+      if (!possible(a.precondition)) continue;
+      for (const auto& es : a.effects) apply(es, changed);
+    }
+    for (const auto& e : task_.events) {
+      if (!possible(e.precondition)) continue;
+      for (const auto& es : e.effects) apply(es, changed);
+    }
+    for (std::size_t d = 0; d < task_.durative_actions.size(); ++d) {
+      const core::DurativeAction& da = task_.durative_actions[d];
+      if (possible(da.at_start)) {
+        if (!started_[d]) started_[d] = changed = true;
+        for (const auto& es : da.start_effects) apply(es, changed);
+      }
+      if (started_[d] && possible(da.at_end)) {
+        for (const auto& es : da.end_effects) apply(es, changed);
+      }
+    }
+    if (!changed) return;
+  }
+  // No fixpoint within the budget: whatever still moves may move anywhere.
+  for (std::size_t x = 0; x < box_.size(); ++x) {
+    if (!(box_[x] == before[x])) box_[x] = constraint_box_[x];
+  }
+}
+
+void TimeRelaxationHeuristic::set_clocks(double time, double width) {
+  for (std::size_t x = 0; x < box_.size(); ++x) {
+    double r = clock_rate_[x];
+    if (std::isnan(r)) continue;
+    double a = clock_origin_[x] + r * time, b = clock_origin_[x] + r * (time + width);
+    box_[x] = {std::min(a, b), std::max(a, b)};
+  }
+}
+
+// Rates of every fluent over the current box: exact for processes that always
+// run, hull with 0 for those that may or may not.
+void TimeRelaxationHeuristic::rates(std::vector<Interval>& out) {
+  out.assign(box_.size(), Interval::point(0.0));
+  IntervalContext ctx{box_, Interval::everything(), Interval::everything(), &task_.externals};
+  for (std::size_t p = 0; p < task_.processes.size(); ++p) {
+    const core::Process& proc = task_.processes[p];
+    bool sure = surely_active_[p];
+    if (!sure && !possible(proc.precondition)) continue;
+    for (const auto& r : proc.rates) {
+      if (!needed_[r.var.index()]) continue;
+      Interval v = evaluate_interval(r.rate, ctx, scratch_);
+      if (!sure) v = hull(v, Interval::point(0.0));
+      Interval& o = out[r.var.index()];
+      o = {o.lo + v.lo, o.hi + v.hi};
+    }
+  }
+  for (std::size_t d = 0; d < task_.durative_actions.size(); ++d) {
+    if (!started_[d]) continue;
+    for (const auto& r : task_.durative_actions[d].continuous) {
+      if (!needed_[r.var.index()]) continue;
+      Interval v = hull(evaluate_interval(r.rate, ctx, scratch_), Interval::point(0.0));
+      Interval& o = out[r.var.index()];
+      o = {o.lo + v.lo, o.hi + v.hi};
+    }
+  }
+  for (Interval& o : out) {
+    if (std::isnan(o.lo)) o.lo = -kInf;
+    if (std::isnan(o.hi)) o.hi = kInf;
+  }
+}
+
+double TimeRelaxationHeuristic::metric_rate_lower_bound() {
+  if (metric_kind_ == MetricKind::TIME) return 1.0;
+  if (metric_kind_ != MetricKind::ACCUMULATOR) return 0.0;
+  IntervalContext ctx{box_, Interval::everything(), Interval::everything(), &task_.externals};
+  auto rate_lo = [&](const core::Process& proc) {
+    double lo = 0.0;
+    for (const auto& r : proc.rates) {
+      if (r.var == accumulator_) lo += evaluate_interval(r.rate, ctx, scratch_).lo;
+    }
+    return std::isnan(lo) ? -kInf : lo;
+  };
+  double durative = 0.0;  // running durative actions may or may not add
+  for (std::size_t d = 0; d < task_.durative_actions.size(); ++d) {
+    if (!started_[d]) continue;
+    for (const auto& r : task_.durative_actions[d].continuous) {
+      if (r.var == accumulator_) durative += std::min(0.0, evaluate_interval(r.rate, ctx, scratch_).lo);
+    }
+  }
+  if (mode_group_ < 0) {
+    double sum = durative;
+    for (std::size_t p = 0; p < task_.processes.size(); ++p) {
+      const core::Process& proc = task_.processes[p];
+      if (surely_active_[p]) sum += rate_lo(proc);
+      else if (possible(proc.precondition)) sum += std::min(0.0, rate_lo(proc));
+    }
+    return sum;
+  }
+  // Exactly one member of the mode group holds: the least over the members.
+  const AtomGroup& group = groups_[static_cast<std::size_t>(mode_group_)];
+  std::vector<bool> saved_true = can_true_, saved_false = can_false_;
+  double best = kInf;
+  for (core::AtomId m : group) {
+    if (!saved_true[m.index()]) continue;
+    for (core::AtomId o : group) {
+      can_true_[o.index()] = o == m;
+      can_false_[o.index()] = o != m;
+    }
+    double sum = durative;
+    for (std::size_t p = 0; p < task_.processes.size(); ++p) {
+      const core::Process& proc = task_.processes[p];
+      if (surely_active_[p] || implied_by(proc.precondition, m)) sum += rate_lo(proc);
+      else if (possible(proc.precondition)) sum += std::min(0.0, rate_lo(proc));
+    }
+    best = std::min(best, sum);
+  }
+  can_true_ = saved_true;
+  can_false_ = saved_false;
+  return best == kInf ? 0.0 : best;
+}
+
+double TimeRelaxationHeuristic::estimate(const core::State& s) {
+  std::size_t n = s.values.size();
+  box_.resize(n);
+  clock_origin_.assign(n, 0.0);
+  for (std::size_t x = 0; x < n; ++x) {
+    double v = s.values[x];
+    box_[x] = std::isnan(v) ? Interval::everything() : Interval::point(v);
+    if (!std::isnan(clock_rate_[x])) clock_origin_[x] = v - clock_rate_[x] * s.time;
+  }
+  can_true_.assign(s.atoms.begin(), s.atoms.end());
+  can_false_.resize(s.atoms.size());
+  for (std::size_t i = 0; i < s.atoms.size(); ++i) can_false_[i] = !s.atoms[i];
+  started_.assign(task_.durative_actions.size(), false);
+  for (const auto& r : s.running) started_[r.action.index()] = true;
+  next_timed_ = s.next_timed_effect;
+
+  double progress = progress_ ? progress_->estimate(s) : 0.0;
+  if (progress == kDeadEnd || !layers_) return progress;
+  closure(s.time);
+  if (possible(task_.goal)) return progress;
+  const double dt = options_.dt;
+  double h = 0.0;
+  double t = s.time;
+  std::vector<Interval> start;
+  while (true) {
+    if (t + dt > options_.horizon + 1e-9) return kDeadEnd;
+    // The box that holds every state during [t, t + dt].
+    start = box_;
+    for (int round = 0; round < kMaxEnclosureRounds; ++round) {
+      rates(rate_);
+      enclosure_ = start;
+      for (std::size_t x = 0; x < n; ++x) {
+        Interval moved = {start[x].lo + dt * std::min(0.0, rate_[x].lo),
+                          start[x].hi + dt * std::max(0.0, rate_[x].hi)};
+        if (std::isnan(moved.lo)) moved.lo = -kInf;
+        if (std::isnan(moved.hi)) moved.hi = kInf;
+        enclosure_[x] = intersect(hull(start[x], moved), constraint_box_[x]);
+      }
+      bool stable = enclosure_ == box_;
+      box_ = enclosure_;
+      set_clocks(t, dt);
+      if (stable) break;
+      if (round == kMaxEnclosureRounds - 1) {
+        rates(rate_);  // rates over the final box, for the widening test below
+        for (std::size_t x = 0; x < n; ++x) {
+          if (std::isnan(clock_rate_[x]) && !(box_[x] == start[x])) box_[x] = constraint_box_[x];
+        }
+      }
+    }
+    // Events (and anything else) whose conditions can hold somewhere in
+    // the layer may switch modes in the middle of it (the shuttle's cooling
+    // ends half-way through a step): let them apply before bounding the
+    // rate, so that every mode the layer can be in counts.
+    closure(t + dt);
+    h += dt * metric_rate_lower_bound();
+    t += dt;
+    set_clocks(t, 0.0);
+    closure(t);
+    if (possible(task_.goal)) return std::max({0.0, h, progress});
+  }
+}
+
+}  // namespace pddl::planner

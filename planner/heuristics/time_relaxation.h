@@ -1,0 +1,89 @@
+// "trr": an admissible heuristic from time-relaxed reachability.
+//
+// From a state, fluents are over-approximated by intervals (a box) and atoms
+// by "can be true" / "can be false" flags, layer by layer, one planning step
+// dt per layer. At each layer boundary every action, event, durative snap and
+// due timed effect whose condition can hold applies, optionally and as often
+// as it likes (increases saturate to infinity); across a layer every process
+// that can be active may or may not be, so each fluent moves at a rate in the
+// hull of 0 and its possible rates (processes with no precondition always
+// run). Boxes are intersected with the bounds that global constraints put on
+// single fluents: states outside them are dead. Fluents that only a
+// precondition-free process changes, at a constant rate (the rover's clock),
+// are known exactly at every time.
+//
+// Every real trajectory stays inside the relaxed one, so the first boundary
+// at which the goal can hold bounds the time a plan still needs from below.
+// The estimate is the least the metric can grow until then:
+//   total-time: that time;
+//   an accumulator fluent (the rover's cost): the sum over the layers before
+//   it of dt times a lower bound of its rate there. When an exactly-one group
+//   of atoms (mutex_groups.h) is known, exactly one member holds at any time,
+//   so the bound is the minimum over the members that can hold of the rates
+//   of the processes that surely run with it (processes that only may run
+//   count with min(0, rate)); without one, only processes with no
+//   precondition count.
+// For an accumulator, progress_bound.h gives a second lower bound (the cost
+// of the progress the goal still needs); the estimate is the larger.
+// Both never exceed the true remaining cost, so A* stays optimal. A goal the
+// relaxation cannot reach before the horizon is a proven dead end.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "core/task/task.h"
+#include "planner/heuristics/heuristic.h"
+#include "planner/analysis/interval.h"
+#include "planner/analysis/mutex_groups.h"
+#include "planner/heuristics/progress_bound.h"
+
+namespace pddl::planner {
+
+class TimeRelaxationHeuristic final : public Heuristic {
+ public:
+  // `layers` false: only the progress bound (cheaper; "progress").
+  TimeRelaxationHeuristic(const core::Task& task, const HeuristicOptions& options,
+                          bool layers = true);
+  double estimate(const core::State& s) override;
+  bool admissible() const override { return true; }
+  std::string name() const override { return layers_ ? "trr" : "progress"; }
+  bool has_progress_bound() const { return progress_ && progress_->active(); }
+
+ private:
+  enum class MetricKind { NONE, TIME, ACCUMULATOR };
+
+  bool possible(const core::Condition& c);
+  bool implied_by(const core::Condition& c, core::AtomId atom) const;
+  void apply(const core::EffectSet& es, bool& changed);
+  void closure(double time);
+  void set_clocks(double time, double width);
+  void rates(std::vector<Interval>& out);
+  double metric_rate_lower_bound();
+
+  const core::Task& task_;
+  HeuristicOptions options_;
+  bool layers_ = true;
+  MetricKind metric_kind_ = MetricKind::NONE;
+  core::NumVarId accumulator_;
+  int mode_group_ = -1;  // index into groups_ covering the accumulator's processes
+  std::vector<AtomGroup> groups_;
+  std::vector<Interval> constraint_box_;  // by NumVarId
+  std::vector<double> clock_rate_;        // by NumVarId; NaN = not clock-like
+  std::vector<bool> surely_active_;       // by ProcessId: no precondition
+  std::vector<bool> needed_;              // by NumVarId: its box can matter
+
+  // Working state of one estimate.
+  std::vector<Interval> box_;
+  std::vector<bool> can_true_, can_false_;
+  std::vector<bool> started_;  // by DurativeId
+  std::size_t next_timed_ = 0;
+  std::vector<double> clock_origin_;  // value of each clock-like fluent at time 0
+  std::vector<Interval> rate_;
+  std::vector<Interval> enclosure_;
+  IntervalScratch scratch_;
+  // The progress bound (progress_bound.h); the estimate is the larger of the two.
+  std::optional<ProgressBound> progress_;
+};
+
+}  // namespace pddl::planner

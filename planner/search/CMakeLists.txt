@@ -1,0 +1,9 @@
+# planner/search: the search algorithms over the discretised model, its
+# successor generator, the packed state registry and the budgets.
+add_library(pddl_planner_search
+  successors.cc
+  state_registry.cc
+  search.cc
+)
+target_include_directories(pddl_planner_search PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${XXHASH_INCLUDE_DIR})
+target_link_libraries(pddl_planner_search PUBLIC pddl_planner_heuristics pddl_planner_analysis pddl_core_sim)

@@ -1,0 +1,100 @@
+// Cost-optimal (A*) and satisficing (greedy best-first) search over the
+// discretised PDDL+ model of successors.h.
+//
+// The path cost is the change of the problem's metric (negated for
+// maximize). Every transition's increment is checked: A* is optimal only
+// when they are all non-negative. When one is negative the search notes it,
+// keeps going past the first goal as a branch and bound over the whole
+// space within the horizon, and returns the best plan it saw.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "core/sim/simulator.h"
+#include "core/task/task.h"
+#include "planner/heuristics/heuristic.h"
+#include "planner/search/successors.h"
+#include "planner/analysis/variable_roles.h"
+
+namespace pddl::planner {
+
+enum class SearchMode : std::uint8_t { OPTIMAL, SATISFICING };
+
+struct SearchOptions {
+  SearchMode mode = SearchMode::OPTIMAL;
+  double dt = 1.0;
+  double horizon = 3600.0;
+  double precision = 0.0;       // 0 = exact duplicate detection
+  bool dominance = true;        // use VarRole dominance (variable_roles.h)
+  double time_limit = std::numeric_limits<double>::infinity();  // seconds of search
+  std::size_t memory_limit_mb = 0;  // 0 = none
+  double progress_interval = 5.0;   // seconds between progress lines
+  // VAL checks the goal at the plan's last happening, so by default a goal
+  // state counts only if the step into it was a snap (or a durative end
+  // falling on the tick): a goal that a process reaches while the plan just
+  // waits is not expressible in a VAL plan. true accepts such states too
+  // (ENHSP's @PlanEND reading); the plan then holds only with `validate
+  // --end-time`.
+  bool wait_for_goal = false;
+  // Keep only a 64-bit signature of each stored state's key (state_registry.h):
+  // less memory, and a reported chance of wrongly pruning a state.
+  bool hash_compaction = false;
+  std::function<void(const std::string&)> progress;  // nullptr = quiet
+};
+
+enum class SearchStatus : std::uint8_t {
+  SOLVED, UNSOLVABLE, TIME_LIMIT, MEMORY_LIMIT, INITIAL_STATE_INVALID,
+};
+
+const char* to_string(SearchStatus s);
+
+// One element of the plan, at the decision instant `time`.
+struct PlanStep {
+  double time = 0.0;
+  core::Snap snap;
+  // Events fired at this instant before the step (time passing triggered
+  // them): VAL applies a plan step before such events, so the written plan
+  // must place this step a little later.
+  bool after_events = false;
+};
+
+struct SearchStatistics {
+  std::int64_t expanded = 0;
+  std::int64_t generated = 0;
+  std::int64_t evaluated = 0;       // heuristic calls
+  std::int64_t dominated = 0;       // successors pruned by an equal or dominating state
+  std::int64_t dead_ends = 0;       // heuristic said infinity
+  std::int64_t reopened_stale = 0;  // popped entries whose state was superseded
+  std::size_t stored_states = 0;
+  double search_seconds = 0.0;
+  std::size_t peak_rss_kb = 0;
+  std::size_t registry_bytes = 0;
+  double last_f = 0.0;
+  std::vector<std::pair<std::int64_t, std::string>> prune_reasons;
+  // Time-shift dominance (time_shift.h): on, or why it is off.
+  double omission_probability = 0.0;  // hash compaction's collision bound
+  bool time_shift = false;
+  std::string time_shift_off;
+};
+
+struct SearchResult {
+  SearchStatus status = SearchStatus::UNSOLVABLE;
+  std::vector<PlanStep> plan;
+  double cost = std::numeric_limits<double>::quiet_NaN();  // metric increase of the plan
+  double metric = std::numeric_limits<double>::quiet_NaN();  // metric value at the goal
+  double end_time = 0.0;
+  bool optimal = false;           // proven optimal on the discretised model
+  bool negative_increments = false;
+  std::string initial_violation;  // INITIAL_STATE_INVALID: why
+  SearchStatistics stats;
+  VariableRoles roles;
+};
+
+SearchResult search(const core::Task& task, core::Simulator& sim, Heuristic& heuristic,
+                    const SearchOptions& options);
+
+}  // namespace pddl::planner

@@ -1,0 +1,10 @@
+# core/sim: the simulator's rules by name, time passing, integrators, the rover test vector.
+pddl_add_test(core_sim_integrator_test SOURCES sim_integrator_test.cc LIBS pddl_core)
+pddl_add_test(core_sim_rules_test SOURCES sim_rules_test.cc LIBS pddl_core)
+pddl_add_test(core_sim_time_test SOURCES sim_time_test.cc LIBS pddl_core)
+pddl_add_test(core_sim_rover_test SOURCES sim_rover_test.cc LIBS pddl_core)
+pddl_add_test(core_sim_property_test SOURCES sim_property_test.cc LIBS pddl_core)
+pddl_add_test(core_sim_rover_pddl_test SOURCES sim_rover_pddl_test.cc LIBS pddl_core)
+add_dependencies(core_sim_rover_pddl_test rover_power)
+target_compile_definitions(core_sim_rover_pddl_test PRIVATE PDDL_DOMAINS_BUILD_DIR="${CMAKE_BINARY_DIR}/domains")
+pddl_add_test(core_sim_zeno_test SOURCES sim_zeno_test.cc LIBS pddl_core)

@@ -1,0 +1,2 @@
+# core/typecheck: located type errors and tolerated untidy input.
+pddl_add_test(core_typecheck_test SOURCES typecheck_test.cc LIBS pddl_core)

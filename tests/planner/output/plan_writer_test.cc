@@ -1,0 +1,81 @@
+// How the planner writes plans for VAL: same-instant steps spread by
+// epsilon, after the events that time passing triggered.
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "core/load/load.h"
+#include "planner/output/plan_writer.h"
+
+namespace pddl::planner {
+namespace {
+
+core::Task load_rover() {
+  DiagnosticSink sink;
+  core::LoadOptions lo;
+  lo.external_path = {ROVER_LIBRARY_DIR};
+  auto task = core::load_task(PDDL_SOURCE_DIR "/domains/rover-domain.pddl",
+                              PDDL_SOURCE_DIR "/problems/rover-problem.pddl", lo, sink);
+  std::ostringstream msgs;
+  sink.print(msgs);
+  if (!task) throw std::runtime_error("rover did not load:\n" + msgs.str());
+  return std::move(*task);
+}
+
+TEST(PlanWriter, SameInstantStepsAreSpreadAndFollowTriggeredEvents) {
+  core::Task task = load_rover();
+  auto action = [&](const std::string& name) {
+    for (std::size_t a = 0; a < task.actions.size(); ++a) {
+      if (task.actions[a].name == name) return core::Snap::action(core::ActionId(static_cast<int>(a)));
+    }
+    throw std::runtime_error("no action " + name);
+  };
+  std::vector<PlanStep> plan = {
+      {0.0, action("start-engine"), false},
+      {0.0, action("accelerate"), false},
+      {1.0, action("accelerate"), true},  // after the control tick at 1
+      {3.0, action("decelerate"), true},
+  };
+  std::vector<WrittenStep> steps = schedule_for_val(task, plan, 0.001);
+  std::ostringstream out;
+  write_plan(out, steps, time_decimals(0.001));
+  EXPECT_EQ(out.str(),
+            "0.000: (start-engine)\n"
+            "0.001: (accelerate)\n"
+            "1.001: (accelerate)\n"
+            "3.001: (decelerate)\n");
+  EXPECT_EQ(time_decimals(0.0001), 4);
+}
+
+TEST(PlanWriter, TheOptimalRoverPlanIsFittedToTheValReading) {
+  // The cheapest plan at dt = 1 s (found by A*, cost 1345.68): in the VAL
+  // reading the decelerations land an epsilon after their ticks, so the halt
+  // that arrive waits for fires at 35.001 and arrive must follow it.
+  core::Task task = load_rover();
+  auto action = [&](const std::string& name) {
+    for (std::size_t a = 0; a < task.actions.size(); ++a) {
+      if (task.actions[a].name == name) return core::Snap::action(core::ActionId(static_cast<int>(a)));
+    }
+    throw std::runtime_error("no action " + name);
+  };
+  std::vector<PlanStep> plan = {{0, action("start-engine"), false}, {0, action("accelerate"), false}};
+  for (double t : {1.0, 26.0, 27.0}) plan.push_back({t, action("accelerate"), true});
+  for (double t : {3.0, 4.0, 28.0, 31.0, 32.0, 33.0, 34.0}) plan.push_back({t, action("decelerate"), true});
+  plan.push_back({35.0, action("arrive"), true});
+  std::stable_sort(plan.begin(), plan.end(), [](const PlanStep& a, const PlanStep& b) { return a.time < b.time; });
+
+  std::vector<WrittenStep> steps = schedule_for_val(task, plan, 0.001);
+  core::SimOptions vo;
+  vo.ordering = core::Ordering::VAL;
+  vo.scan_step = 0.01;
+  core::ReplayResult naive = core::replay(task, to_resolved(steps), vo, 0.001);
+  EXPECT_FALSE(naive.valid()) << "arrive at 35.001 meets a = -4.5: the halt has not fired yet";
+
+  core::ReplayResult fitted = fit_to_val(task, steps, vo, 0.001, 30);
+  ASSERT_TRUE(fitted.valid()) << core::describe(task, fitted.outcome);
+  EXPECT_DOUBLE_EQ(steps.back().time, 35.002);
+  EXPECT_NEAR(fitted.metric, 1345.7, 0.5);
+}
+
+}  // namespace
+}  // namespace pddl::planner
