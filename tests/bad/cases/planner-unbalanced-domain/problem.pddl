@@ -1,0 +1,1 @@
+(define (problem q) (:domain d) (:init (p)) (:goal (not (p))))
