@@ -19,7 +19,7 @@
 # Each run is limited to 120 s of wall time; running over is a failure (a
 # hang is a bug, whatever the input).
 set -u
-planner=$1 validate=$2 src=$3 work=$4 only=${5:-.}
+planner=$(realpath "$1") validate=$(realpath "$2") src=$(realpath "$3") work=$4 only=${5:-.}
 cases=$src/tests/bad/cases
 failed=0 passed=0
 contains_in_order() {  # contains_in_order EXPECTED_FILE ACTUAL_FILE
