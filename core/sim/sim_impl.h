@@ -68,6 +68,11 @@ struct Simulator::Impl {
   // --- time passing (time_passing.cc) ---
   Outcome advance(State& s, double until);
   Outcome pass_time(State& s, double t_end);
+  Outcome begin_stretch(State& s, bool& still);
+  Outcome check_open_start(const State& s, double t_end, bool still);
+  Outcome scan_stretch(const State& s, double t_end, double& crossing, bool& found);
+  Outcome end_stretch(State& s, double t0, double tc, bool found, double t_end, int& zeno);
+  IntegrationStatus state_at(double t);  // x := values at t
   double next_stop(const State& s, double until) const;
   void build_flow(const State& s);
   void build_watches(const State& s);

@@ -206,110 +206,146 @@ void Simulator::Impl::sample(double t, std::span<const double> xs, const State& 
   trace->on_sample(t, sample_state);
 }
 
+namespace {
+
+Outcome integration_failure(Outcome o, IntegrationStatus st) {
+  o.integration = st;
+  return o;
+}
+
+// Grid points at absolute multiples of the step, so that traces line up.
+double next_multiple(double a, double step) { return (std::floor(a / step + 1e-9) + 1.0) * step; }
+
+}  // namespace
+
+IntegrationStatus Simulator::Impl::state_at(double t) {
+  ++stats.state_at_calls;
+  return integrator->state_at(t, x);
+}
+
+// The flow and the watched conditions of the stretch from s.time; starts
+// the integrator unless nothing can change while time passes (`still`).
+Outcome Simulator::Impl::begin_stretch(State& s, bool& still) {
+  const double t0 = s.time;
+  build_flow(s);
+  build_watches(s);
+  base_atoms = &s.atoms;
+  statuses(s.atoms, s.values, t0, status_start);
+  still = flow.terms.empty() && (!watches_read_time || watches.empty());
+  x.resize(s.values.size());
+  if (still) return {};
+  ++stats.integration_steps;
+  if (IntegrationStatus st = integrator->begin(flow, s.values, t0); st != IntegrationStatus::OK) {
+    return integration_failure(failure(Violation::INTEGRATION, Subject::NONE, -1, t0), st);
+  }
+  const bool exact_kind = options.integrator == IntegratorKind::AUTO || options.integrator == IntegratorKind::EXACT;
+  if (exact_kind && integrator->numeric_vars() > 0) ++stats.numeric_fallbacks;
+  return {};
+}
+
+// [OverAllMonitored] An action started at t0 needs its over-all condition
+// on (t0, end) only: one false at t0 must hold just after, at t0 + the
+// crossing tolerance, or it is violated from the start.
+Outcome Simulator::Impl::check_open_start(const State& s, double t_end, bool still) {
+  const double t0 = s.time;
+  for (std::size_t i = 0; i < watches.size(); ++i) {
+    if (watches[i].kind != Watch::Kind::INVARIANT || status_start[i]) continue;
+    const double probe = t0 + std::min(options.crossing_tolerance, t_end - t0);
+    bool holds_after = false;
+    if (!still) {
+      if (IntegrationStatus st = state_at(probe); st != IntegrationStatus::OK) {
+        return integration_failure(failure(Violation::INTEGRATION, Subject::NONE, -1, probe), st);
+      }
+      const EvalContext ctx{x, probe, watches[i].duration, &task.externals};
+      holds_after = holds_slack(*watches[i].condition, s.atoms, ctx, options.slack);
+    }
+    if (!holds_after) {
+      return explain(Violation::INVARIANT, Subject::DURATIVE_OVER_ALL, watches[i].index, s,
+                     *watches[i].condition, watches[i].duration);
+    }
+    status_start[i] = 1;
+  }
+  return {};
+}
+
+// Scans the stretch [s.time, t_end] on the scan grid for the first change of
+// a watched condition and locates it [CrossingLocated]. On return x holds
+// the values at `crossing` (t_end when `found` is false).
+Outcome Simulator::Impl::scan_stretch(const State& s, double t_end, double& crossing, bool& found) {
+  const bool sampling = trace && options.trace_step > 0.0;
+  double a = s.time;
+  x_prev.assign(s.values.begin(), s.values.end());
+  found = false;
+  crossing = t_end;
+  while (a < t_end) {
+    double b = t_end;
+    if (!watches.empty() && options.scan_step > 0.0) b = std::min(b, next_multiple(a, options.scan_step));
+    double sample_at = t_end;
+    if (sampling) sample_at = next_multiple(a, options.trace_step);
+    b = std::min(b, sample_at);
+    if (t_end - b <= tol::kSameInstant) b = t_end;  // no slivers from grid rounding
+    if (IntegrationStatus st = state_at(b); st != IntegrationStatus::OK) {
+      return integration_failure(failure(Violation::INTEGRATION, Subject::NONE, -1, b), st);
+    }
+    if (const int w = watches.empty() ? -1 : first_change(x, b); w >= 0) {
+      crossing = b;
+      if (options.locate_crossings) {
+        if (IntegrationStatus st = locate(a, b, w, crossing); st != IntegrationStatus::OK) {
+          return integration_failure(failure(Violation::INTEGRATION, Subject::NONE, -1, b), st);
+        }
+      }
+      found = true;
+      break;
+    }
+    if (sampling && b == sample_at && b < t_end) sample(b, x, s);
+    a = b;
+    x_prev.assign(x.begin(), x.end());
+  }
+  if (found) {  // the bisection left x at its last probe
+    if (IntegrationStatus st = state_at(crossing); st != IntegrationStatus::OK) {
+      return integration_failure(failure(Violation::INTEGRATION, Subject::NONE, -1, crossing), st);
+    }
+  }
+  return {};
+}
+
+// Moves s to the crossing tc found in [t0, t_end] (or to t_end), and there
+// checks the state and fires the cascade; counts stretches that are too short
+// to be anything but a process switching itself on and off [ZENO].
+Outcome Simulator::Impl::end_stretch(State& s, double t0, double tc, bool found, double t_end, int& zeno) {
+  for (std::size_t v = 0; v < x.size(); ++v) s.values[v] = x[v] == 0.0 ? 0.0 : x[v];
+  set_time(s, tc);
+  update_derived(task, s.atoms, context(s), options.slack);
+  if (!found) return {};
+  ++stats.crossings_located;
+  zeno = tc - t0 <= std::max(options.crossing_tolerance, tol::kZenoStretch) ? zeno + 1 : 0;
+  if (zeno > kZenoLimit) return failure(Violation::ZENO, Subject::NONE, -1, tc);
+  if (Outcome o = check_state(s); !o.ok()) return o;
+  // A crossing at the end of the stretch is left to the caller's settle(),
+  // which orders it against the snaps due there per the ordering mode.
+  if (tc >= t_end) return {};
+  if (Outcome o = cascade(s); !o.ok()) return o;
+  return check_state(s);
+}
+
+// Time passes to t_end with no scheduled snap on the way: stretch by
+// stretch, each ending at the next located crossing, where the flow is
+// rebuilt (processes switch exactly there).
 Outcome Simulator::Impl::pass_time(State& s, double t_end) {
   int zeno = 0;
   while (s.time < t_end) {
     const double t0 = s.time;
-    build_flow(s);
-    build_watches(s);
-    base_atoms = &s.atoms;
-    statuses(s.atoms, s.values, t0, status_start);
-    const bool still = flow.terms.empty() && (!watches_read_time || watches.empty());
-    x.resize(s.values.size());
-    auto integration_failure = [&](IntegrationStatus st, double t) {
-      Outcome o = failure(Violation::INTEGRATION, Subject::NONE, -1, t);
-      o.integration = st;
-      return o;
-    };
-    auto at_time = [&](double t) {
-      ++stats.state_at_calls;
-      return integrator->state_at(t, x);
-    };
-    if (!still) {
-      ++stats.integration_steps;
-      if (IntegrationStatus st = integrator->begin(flow, s.values, t0); st != IntegrationStatus::OK) {
-        return integration_failure(st, t0);
-      }
-      const bool exact_kind = options.integrator == IntegratorKind::AUTO ||
-                              options.integrator == IntegratorKind::EXACT;
-      if (exact_kind && integrator->numeric_vars() > 0) ++stats.numeric_fallbacks;
-    }
-    // [OverAllMonitored] An action started at t0 needs its over-all condition
-    // on (t0, end) only: one false at t0 must hold just after, at t0 + the
-    // crossing tolerance, or it is violated from the start.
-    for (std::size_t i = 0; i < watches.size(); ++i) {
-      if (watches[i].kind != Watch::Kind::INVARIANT || status_start[i]) continue;
-      const double probe = t0 + std::min(options.crossing_tolerance, t_end - t0);
-      bool holds_after = false;
-      if (!still) {
-        if (IntegrationStatus st = at_time(probe); st != IntegrationStatus::OK) {
-          return integration_failure(st, probe);
-        }
-        const EvalContext ctx{x, probe, watches[i].duration, &task.externals};
-        holds_after = holds_slack(*watches[i].condition, s.atoms, ctx, options.slack);
-      }
-      if (!holds_after) {
-        return explain(Violation::INVARIANT, Subject::DURATIVE_OVER_ALL, watches[i].index, s,
-                       *watches[i].condition, watches[i].duration);
-      }
-      status_start[i] = 1;
-    }
+    bool still = false;
+    if (Outcome o = begin_stretch(s, still); !o.ok()) return o;
+    if (Outcome o = check_open_start(s, t_end, still); !o.ok()) return o;
     if (still) {
       set_time(s, t_end);  // nothing can change while time passes
       return {};
     }
-    const bool sampling = trace && options.trace_step > 0.0;
-    // Grid points at absolute multiples of the step, so that traces line up.
-    auto next_multiple = [](double a, double step) {
-      return (std::floor(a / step + 1e-9) + 1.0) * step;
-    };
-    double a = t0;
-    x_prev.assign(s.values.begin(), s.values.end());
-    bool found = false;
     double tc = t_end;
-    while (a < t_end) {
-      double b = t_end;
-      if (!watches.empty() && options.scan_step > 0.0) b = std::min(b, next_multiple(a, options.scan_step));
-      double sample_at = t_end;
-      if (sampling) sample_at = next_multiple(a, options.trace_step);
-      b = std::min(b, sample_at);
-      if (t_end - b <= tol::kSameInstant) b = t_end;  // no slivers from grid rounding
-      if (IntegrationStatus st = at_time(b); st != IntegrationStatus::OK) {
-        return integration_failure(st, b);
-      }
-      if (const int w = watches.empty() ? -1 : first_change(x, b); w >= 0) {
-        tc = b;
-        if (options.locate_crossings) {
-          if (IntegrationStatus st = locate(a, b, w, tc); st != IntegrationStatus::OK) {
-            return integration_failure(st, b);
-          }
-        }
-        found = true;
-        break;
-      }
-      if (sampling && b == sample_at && b < t_end) sample(b, x, s);
-      a = b;
-      x_prev.assign(x.begin(), x.end());
-    }
-    if (found) {  // the bisection left x at its last probe
-      if (IntegrationStatus st = at_time(tc); st != IntegrationStatus::OK) {
-        return integration_failure(st, tc);
-      }
-    }
-    // x now holds the values at tc (== t_end when nothing was found).
-    for (std::size_t v = 0; v < x.size(); ++v) s.values[v] = x[v] == 0.0 ? 0.0 : x[v];
-    set_time(s, tc);
-    update_derived(task, s.atoms, context(s), options.slack);
-    if (!found) return {};
-    ++stats.crossings_located;
-    zeno = tc - t0 <= std::max(options.crossing_tolerance, tol::kZenoStretch) ? zeno + 1 : 0;
-    if (zeno > kZenoLimit) return failure(Violation::ZENO, Subject::NONE, -1, tc);
-    if (Outcome o = check_state(s); !o.ok()) return o;
-    // A crossing at the end of the stretch is left to the caller's settle(),
-    // which orders it against the snaps due there per the ordering mode.
-    if (tc >= t_end) return {};
-    if (Outcome o = cascade(s); !o.ok()) return o;
-    if (Outcome o = check_state(s); !o.ok()) return o;
+    bool found = false;
+    if (Outcome o = scan_stretch(s, t_end, tc, found); !o.ok()) return o;
+    if (Outcome o = end_stretch(s, t0, tc, found, t_end, zeno); !o.ok()) return o;
   }
   return {};
 }
