@@ -42,6 +42,8 @@ int main(int argc, char** argv) {
   app.add_flag("--wait-for-goal", opt.search.wait_for_goal,
                "accept a goal that processes reach after the last action (ENHSP's @PlanEND; not a VAL plan)");
   app.add_flag("--report", opt.report, "print a timeline of the plan and a summary (like the paper's Tables 2-3)");
+  app.add_flag("--explain", opt.explain,
+               "print what the planner proved about the task before searching (fluent roles, time shift, landmarks, chains)");
   app.add_flag("--quiet", opt.quiet, "no progress or statistics on stderr");
   return pddl::parse_and_run(app, argc, argv, "planner",
                              [&] { return pddl::planner::run(opt, std::cout, std::cerr); });

@@ -26,6 +26,7 @@ struct RunOptions {
   double validate_scan = 0.01;
   std::vector<std::string> external_path;
   bool report = false;
+  bool explain = false;  // print what the analysis proved about the task (analysis/task_facts.h)
   bool quiet = false;
 };
 

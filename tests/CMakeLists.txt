@@ -21,7 +21,7 @@ function(pddl_add_rover_test name)
 endfunction()
 
 find_program(PDDL_BASH bash REQUIRED)
-foreach(dir parser core planner validator integration bad)
+foreach(dir parser core planner validator integration bad layout)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

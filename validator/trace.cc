@@ -162,6 +162,90 @@ double PlotGeometry::height() const {
          options_.margin_bottom;
 }
 
+namespace {
+
+// Panel p's grid lines, tick labels (times only under the last panel) and frame.
+void write_panel_frame(std::ostream& out, const PlotGeometry& geo, const PlotOptions& options, std::size_t p,
+                       bool last) {
+  const double left = options.margin_left, right = options.width - options.margin_right;
+  const double top = geo.panel_top(p), bottom = top + options.panel_height;
+  for (double tick : geo.value_axis(p).ticks) {
+    double y = geo.y_of(p, tick);
+    out << "<line x1=\"" << px(left) << "\" y1=\"" << px(y) << "\" x2=\"" << px(right)
+        << "\" y2=\"" << px(y) << "\" stroke=\"#e0e0e0\"/>\n"
+        << "<text x=\"" << px(left - 6) << "\" y=\"" << px(y + 4)
+        << "\" text-anchor=\"end\">" << tick_label(tick) << "</text>\n";
+  }
+  for (double tick : geo.time_axis().ticks) {
+    double x = geo.x_of(tick);
+    out << "<line x1=\"" << px(x) << "\" y1=\"" << px(top) << "\" x2=\"" << px(x)
+        << "\" y2=\"" << px(bottom) << "\" stroke=\"#e0e0e0\"/>\n";
+    if (last) {
+      out << "<text x=\"" << px(x) << "\" y=\"" << px(bottom + 15)
+          << "\" text-anchor=\"middle\">" << tick_label(tick) << "</text>\n";
+    }
+  }
+  out << "<rect x=\"" << px(left) << "\" y=\"" << px(top) << "\" width=\"" << px(right - left)
+      << "\" height=\"" << px(options.panel_height)
+      << "\" fill=\"none\" stroke=\"black\"/>\n";
+}
+
+// The series as polylines; NaN (an undefined fluent) breaks the line
+// instead of drawing through it.
+void write_series_line(std::ostream& out, const PlotGeometry& geo, const Series& s, std::size_t p) {
+  std::string points;
+  auto flush = [&] {
+    if (!points.empty()) {
+      out << "<polyline fill=\"none\" stroke=\"#1f77b4\" stroke-width=\"1.5\" points=\""
+          << points << "\"/>\n";
+    }
+    points.clear();
+  };
+  for (std::size_t i = 0; i < std::min(s.t.size(), s.y.size()); ++i) {
+    if (!std::isfinite(s.y[i]) || !std::isfinite(s.t[i])) {
+      flush();
+      continue;
+    }
+    if (!points.empty()) points += ' ';
+    points += px(geo.x_of(s.t[i])) + ',' + px(geo.y_of(p, s.y[i]));
+  }
+  flush();
+}
+
+// The happening markers of panel p; labels on the first panel only.
+void write_markers(std::ostream& out, const PlotGeometry& geo, const PlotOptions& options, std::size_t p) {
+  const double left = options.margin_left, right = options.width - options.margin_right;
+  const double top = geo.panel_top(p), bottom = top + options.panel_height;
+  const bool label_all = options.markers.size() <= MAX_LABELLED_MARKERS;
+  for (const Marker& m : options.markers) {
+    double x = geo.x_of(m.t);
+    out << "<line x1=\"" << px(x) << "\" y1=\"" << px(top) << "\" x2=\"" << px(x)
+        << "\" y2=\"" << px(bottom) << '"'
+        << (m.is_violation ? " stroke=\"red\" stroke-width=\"2\""
+                           : " stroke=\"#808080\" stroke-dasharray=\"4 3\"")
+        << "/>\n";
+    if (p != 0 || m.label.empty()) continue;
+    if (m.is_violation) {
+      // Level with the top of the first panel, on whichever side has room.
+      bool left_half = x < (left + right) / 2;
+      out << "<text x=\"" << px(left_half ? x + 4 : x - 4) << "\" y=\"" << px(top + 12)
+          << "\" fill=\"red\" font-weight=\"bold\""
+          << (left_half ? "" : " text-anchor=\"end\"") << '>' << xml_escape(m.label)
+          << "</text>\n";
+    } else if (label_all) {
+      // Vertical, just right of the line, reading upwards from the panel's
+      // foot; cut to the panel's height so it never runs into the title.
+      double bx = x + 10, by = bottom - 4;
+      out << "<text x=\"" << px(bx) << "\" y=\"" << px(by)
+          << "\" font-size=\"9\" fill=\"#505050\" transform=\"rotate(-90 " << px(bx) << ' '
+          << px(by) << ")\">" << xml_escape(fit(m.label, options.panel_height - 24, 9))
+          << "</text>\n";
+    }
+  }
+}
+
+}  // namespace
+
 void write_svg_plot(std::ostream& out, const std::vector<Series>& series,
                     const PlotOptions& options) {
   PlotGeometry geo(series, options);
@@ -177,76 +261,13 @@ void write_svg_plot(std::ostream& out, const std::vector<Series>& series,
     out << "<text x=\"" << px(left) << "\" y=\"18\" font-size=\"14\" font-weight=\"bold\">"
         << xml_escape(options.title) << "</text>\n";
   }
-  const bool label_all = options.markers.size() <= MAX_LABELLED_MARKERS;
   for (std::size_t p = 0; p < series.size(); ++p) {
-    const Series& s = series[p];
-    const double top = geo.panel_top(p);
-    const double bottom = top + options.panel_height;
     out << "<g class=\"panel\">\n"
-        << "<text x=\"" << px(left) << "\" y=\"" << px(top - 6) << "\" font-weight=\"bold\">"
-        << xml_escape(s.name) << "</text>\n";
-    for (double tick : geo.value_axis(p).ticks) {
-      double y = geo.y_of(p, tick);
-      out << "<line x1=\"" << px(left) << "\" y1=\"" << px(y) << "\" x2=\"" << px(right)
-          << "\" y2=\"" << px(y) << "\" stroke=\"#e0e0e0\"/>\n"
-          << "<text x=\"" << px(left - 6) << "\" y=\"" << px(y + 4)
-          << "\" text-anchor=\"end\">" << tick_label(tick) << "</text>\n";
-    }
-    for (double tick : geo.time_axis().ticks) {
-      double x = geo.x_of(tick);
-      out << "<line x1=\"" << px(x) << "\" y1=\"" << px(top) << "\" x2=\"" << px(x)
-          << "\" y2=\"" << px(bottom) << "\" stroke=\"#e0e0e0\"/>\n";
-      if (p + 1 == series.size()) {
-        out << "<text x=\"" << px(x) << "\" y=\"" << px(bottom + 15)
-            << "\" text-anchor=\"middle\">" << tick_label(tick) << "</text>\n";
-      }
-    }
-    out << "<rect x=\"" << px(left) << "\" y=\"" << px(top) << "\" width=\"" << px(right - left)
-        << "\" height=\"" << px(options.panel_height)
-        << "\" fill=\"none\" stroke=\"black\"/>\n";
-    // NaN (an undefined fluent) breaks the line instead of drawing through it.
-    std::string points;
-    auto flush = [&] {
-      if (!points.empty()) {
-        out << "<polyline fill=\"none\" stroke=\"#1f77b4\" stroke-width=\"1.5\" points=\""
-            << points << "\"/>\n";
-      }
-      points.clear();
-    };
-    for (std::size_t i = 0; i < std::min(s.t.size(), s.y.size()); ++i) {
-      if (!std::isfinite(s.y[i]) || !std::isfinite(s.t[i])) {
-        flush();
-        continue;
-      }
-      if (!points.empty()) points += ' ';
-      points += px(geo.x_of(s.t[i])) + ',' + px(geo.y_of(p, s.y[i]));
-    }
-    flush();
-    for (const Marker& m : options.markers) {
-      double x = geo.x_of(m.t);
-      out << "<line x1=\"" << px(x) << "\" y1=\"" << px(top) << "\" x2=\"" << px(x)
-          << "\" y2=\"" << px(bottom) << '"'
-          << (m.is_violation ? " stroke=\"red\" stroke-width=\"2\""
-                             : " stroke=\"#808080\" stroke-dasharray=\"4 3\"")
-          << "/>\n";
-      if (p != 0 || m.label.empty()) continue;
-      if (m.is_violation) {
-        // Level with the top of the first panel, on whichever side has room.
-        bool left_half = x < (left + right) / 2;
-        out << "<text x=\"" << px(left_half ? x + 4 : x - 4) << "\" y=\"" << px(top + 12)
-            << "\" fill=\"red\" font-weight=\"bold\""
-            << (left_half ? "" : " text-anchor=\"end\"") << '>' << xml_escape(m.label)
-            << "</text>\n";
-      } else if (label_all) {
-        // Vertical, just right of the line, reading upwards from the panel's
-        // foot; cut to the panel's height so it never runs into the title.
-        double bx = x + 10, by = bottom - 4;
-        out << "<text x=\"" << px(bx) << "\" y=\"" << px(by)
-            << "\" font-size=\"9\" fill=\"#505050\" transform=\"rotate(-90 " << px(bx) << ' '
-            << px(by) << ")\">" << xml_escape(fit(m.label, options.panel_height - 24, 9))
-            << "</text>\n";
-      }
-    }
+        << "<text x=\"" << px(left) << "\" y=\"" << px(geo.panel_top(p) - 6) << "\" font-weight=\"bold\">"
+        << xml_escape(series[p].name) << "</text>\n";
+    write_panel_frame(out, geo, options, p, p + 1 == series.size());
+    write_series_line(out, geo, series[p], p);
+    write_markers(out, geo, options, p);
     out << "</g>\n";
   }
   if (!series.empty()) {

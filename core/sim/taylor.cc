@@ -168,6 +168,61 @@ void TaylorPolynomials::evaluate(double s, std::span<double> x) const {
   }
 }
 
+// a := a * b, truncated to len_ coefficients.
+void TaylorPolynomials::multiply(double* a, const double* b) {
+  for (std::size_t k = 0; k < len_; ++k) {
+    double acc = 0.0;
+    for (std::size_t j = 0; j <= k; ++j) acc += a[j] * b[k - j];
+    tmp_[k] = acc;
+  }
+  std::copy_n(tmp_.data(), len_, a);
+}
+
+// a := a / b, power-series division (the degree analysis allows only a
+// divisor that is constant over the stretch).
+void TaylorPolynomials::divide(double* a, const double* b) {
+  for (std::size_t k = 0; k < len_; ++k) {
+    double acc = a[k];
+    for (std::size_t j = 1; j <= k; ++j) acc -= b[j] * tmp_[k - j];
+    tmp_[k] = acc / b[0];
+  }
+  std::copy_n(tmp_.data(), len_, a);
+}
+
+// a := a ^ e: a constant base, or an integer exponent (checked by the degree
+// analysis) by repeated products.
+void TaylorPolynomials::power(double* a, double e) {
+  if (std::all_of(a + 1, a + len_, [](double c) { return c == 0.0; })) {
+    a[0] = std::pow(a[0], e);
+    return;
+  }
+  const int n = static_cast<int>(e);
+  std::vector<double>& base = next_pow_;
+  base.assign(a, a + len_);
+  std::fill(a, a + len_, 0.0);
+  a[0] = 1.0;
+  for (int m = 0; m < n; ++m) multiply(a, base.data());
+}
+
+// min, max or an external function of the constant series at stack entries
+// [from, to) (the degree analysis allows them only of constants), whose
+// first one starts at `first`.
+double TaylorPolynomials::nary(const Instr& in, const double* first, std::size_t from, std::size_t to) const {
+  const std::size_t n = to - from;
+  if (in.op == Op::MIN || in.op == Op::MAX) {
+    double r = first[0];
+    for (std::size_t k = 1; k < n; ++k) {
+      const double v = first[k * len_];
+      r = in.op == Op::MIN ? std::min(r, v) : std::max(r, v);
+    }
+    return r;
+  }
+  std::array<double, 32> args{};
+  for (std::size_t k = 0; k < n && k < args.size(); ++k) args[k] = first[k * len_];
+  const ExternalFunction& f = (*externals_)[static_cast<std::size_t>(in.index)];
+  return f.fn(args.data(), static_cast<int>(n));
+}
+
 const double* TaylorPolynomials::series(const NumExpr& expr, std::span<const double> x0,
                                         double t0, double duration) {
   const std::size_t L = len_;
@@ -212,48 +267,17 @@ const double* TaylorPolynomials::series(const NumExpr& expr, std::span<const dou
       }
       case Op::MUL: {
         double* b = at(--top);
-        double* a = at(top - 1);
-        for (std::size_t k = 0; k < L; ++k) {
-          double acc = 0.0;
-          for (std::size_t j = 0; j <= k; ++j) acc += a[j] * b[k - j];
-          tmp_[k] = acc;
-        }
-        std::copy_n(tmp_.data(), L, a);
+        multiply(at(top - 1), b);
         break;
       }
-      case Op::DIV: {  // power-series division (the divisor is constant here)
+      case Op::DIV: {
         double* b = at(--top);
-        double* a = at(top - 1);
-        for (std::size_t k = 0; k < L; ++k) {
-          double acc = a[k];
-          for (std::size_t j = 1; j <= k; ++j) acc -= b[j] * tmp_[k - j];
-          tmp_[k] = acc / b[0];
-        }
-        std::copy_n(tmp_.data(), L, a);
+        divide(at(top - 1), b);
         break;
       }
       case Op::POW: {
         double* e = at(--top);
-        double* a = at(top - 1);
-        bool base_const = std::all_of(a + 1, a + L, [](double c) { return c == 0.0; });
-        if (base_const) {
-          a[0] = std::pow(a[0], e[0]);
-          break;
-        }
-        // Integer exponent (checked by the degree analysis): repeated products.
-        const int n = static_cast<int>(e[0]);
-        std::vector<double>& base = next_pow_;
-        base.assign(a, a + L);
-        std::fill(a, a + L, 0.0);
-        a[0] = 1.0;
-        for (int m = 0; m < n; ++m) {
-          for (std::size_t k = 0; k < L; ++k) {
-            double acc = 0.0;
-            for (std::size_t j = 0; j <= k; ++j) acc += a[j] * base[k - j];
-            tmp_[k] = acc;
-          }
-          std::copy_n(tmp_.data(), L, a);
-        }
+        power(at(top - 1), e[0]);
         break;
       }
       case Op::ATAN2: {
@@ -263,23 +287,11 @@ const double* TaylorPolynomials::series(const NumExpr& expr, std::span<const dou
         break;
       }
       case Op::MIN:
-      case Op::MAX: {
-        const std::size_t n = in.arity;
-        double r = at(top - n)[0];
-        for (std::size_t k = top - n + 1; k < top; ++k) {
-          r = in.op == Op::MIN ? std::min(r, at(k)[0]) : std::max(r, at(k)[0]);
-        }
-        top -= n;
-        push_const(r);
-        break;
-      }
+      case Op::MAX:
       case Op::EXTERNAL: {
-        const std::size_t n = in.arity;
-        std::array<double, 32> args{};
-        for (std::size_t k = 0; k < n && k < args.size(); ++k) args[k] = at(top - n + k)[0];
-        const ExternalFunction& f = (*externals_)[static_cast<std::size_t>(in.index)];
-        top -= n;
-        push_const(f.fn(args.data(), static_cast<int>(n)));
+        const double r = nary(in, at(top - in.arity), top - in.arity, top);
+        top -= in.arity;
+        push_const(r);
         break;
       }
       default: {

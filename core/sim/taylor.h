@@ -34,6 +34,10 @@ class TaylorPolynomials {
   // Series of the expression on stack_ (length len_); returns a pointer into stack_.
   const double* series(const NumExpr& expr, std::span<const double> x0, double t0,
                        double duration);
+  void multiply(double* a, const double* b);
+  void divide(double* a, const double* b);
+  void power(double* a, double e);
+  double nary(const Instr& in, const double* first, std::size_t from, std::size_t to) const;
   std::size_t len_ = 0;  // max degree + 1
   std::vector<std::size_t> exact_;
   std::vector<int> row_;         // by fluent: row in coef_, -1 if not exact

@@ -11,6 +11,8 @@ add_library(pddl_planner_analysis
   safe_levels.cc
   dwell_landmark.cc
   kinematic_chain.cc
+  progress_facts.cc
+  task_facts.cc
 )
 target_include_directories(pddl_planner_analysis PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(pddl_planner_analysis PUBLIC pddl_core_task)

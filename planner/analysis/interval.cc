@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 
 namespace pddl::planner {
 
@@ -50,6 +51,77 @@ Interval monotone(Interval a, F f, bool increasing) {
 Interval hull(Interval a, Interval b) { return {std::min(a.lo, b.lo), std::max(a.hi, b.hi)}; }
 Interval intersect(Interval a, Interval b) { return {std::max(a.lo, b.lo), std::min(a.hi, b.hi)}; }
 
+namespace {
+
+using Entry = decltype(IntervalScratch::stack)::value_type;
+
+// One-operand functions, on the interval of their operand.
+Interval unary(core::Op op, Interval a) {
+  using core::Op;
+  switch (op) {
+    case Op::NEG: return {-a.hi, -a.lo};
+    case Op::SQRT:
+      return a.hi < 0.0 ? Interval::everything()
+                        : monotone({std::max(0.0, a.lo), a.hi}, [](double x) { return std::sqrt(x); }, true);
+    case Op::EXP: return monotone(a, [](double x) { return std::exp(x); }, true);
+    case Op::LOG:
+      return a.lo > 0.0 ? monotone(a, [](double x) { return std::log(x); }, true) : Interval::everything();
+    case Op::SIN: case Op::COS: return {-1.0, 1.0};
+    case Op::ABS:
+      if (a.lo >= 0) return a;
+      if (a.hi <= 0) return {-a.hi, -a.lo};
+      return {0.0, std::max(-a.lo, a.hi)};
+    default: return Interval::everything();  // tan: no useful bound here
+  }
+}
+
+// Two-operand operators; `same` when both operands are the same
+// subexpression (x * x is a square, never negative).
+Interval binary(core::Op op, Interval a, Interval b, bool same) {
+  using core::Op;
+  switch (op) {
+    case Op::ADD: return {a.lo + b.lo, a.hi + b.hi};
+    case Op::SUB: return {a.lo - b.hi, a.hi - b.lo};
+    case Op::MUL: return same ? square(a) : mul(a, b);
+    case Op::DIV: return mul(a, reciprocal(b));
+    case Op::POW:
+      if (b.lo == b.hi && b.lo == 2.0) return square(a);
+      if (b.lo == b.hi && a.lo >= 0.0 && b.lo > 0.0) {
+        const double p = b.lo;
+        return monotone(a, [p](double x) { return std::pow(x, p); }, true);
+      }
+      return Interval::everything();
+    case Op::ATAN2: return {-M_PI, M_PI};
+    default: return Interval::everything();
+  }
+}
+
+// min, max and external functions of n operands (the top n entries).
+Interval nary(const core::Instr& in, std::span<const Entry> args, const IntervalContext& ctx) {
+  using core::Op;
+  const std::size_t n = args.size();
+  if (in.op == Op::MIN || in.op == Op::MAX) {
+    Interval r = args[0].v;
+    for (std::size_t i = 1; i < n; ++i) {
+      const Interval& x = args[i].v;
+      r = in.op == Op::MIN ? Interval{std::min(r.lo, x.lo), std::min(r.hi, x.hi)}
+                           : Interval{std::max(r.lo, x.lo), std::max(r.hi, x.hi)};
+    }
+    return r;
+  }
+  const core::ExternalFunction& f = (*ctx.externals)[static_cast<std::size_t>(in.index)];
+  if (f.bounds == nullptr || n > 16) return Interval::everything();
+  double lo[16], hi[16], out_lo = 0, out_hi = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    lo[i] = args[i].v.lo;
+    hi[i] = args[i].v.hi;
+  }
+  if (f.bounds(lo, hi, static_cast<int>(n), &out_lo, &out_hi) == 0) return {out_lo, out_hi};
+  return Interval::everything();
+}
+
+}  // namespace
+
 Interval evaluate_interval(const core::NumExpr& e, const IntervalContext& ctx,
                            IntervalScratch& scratch) {
   using core::Op;
@@ -58,100 +130,32 @@ Interval evaluate_interval(const core::NumExpr& e, const IntervalContext& ctx,
   const auto& code = e.code;
   for (std::size_t pc = 0; pc < code.size(); ++pc) {
     const core::Instr& in = code[pc];
-    auto binary = [&](auto&& fn) {
-      auto b = st.back();
-      st.pop_back();
-      auto& a = st.back();
-      a.v = fn(a, b);
-    };
     switch (in.op) {
       case Op::CONST: st.push_back({Interval::point(in.value), pc}); break;
       case Op::VAR: st.push_back({ctx.values[static_cast<std::size_t>(in.index)], pc}); break;
       case Op::TIME: st.push_back({ctx.time, pc}); break;
       case Op::DURATION: st.push_back({ctx.duration, pc}); break;
-      case Op::ADD: binary([](auto& a, auto& b) { return Interval{a.v.lo + b.v.lo, a.v.hi + b.v.hi}; }); break;
-      case Op::SUB: binary([](auto& a, auto& b) { return Interval{a.v.lo - b.v.hi, a.v.hi - b.v.lo}; }); break;
-      case Op::MUL:
-        binary([&](auto& a, auto& b) {
-          // x * x: the same subexpression twice is a square, never negative.
-          std::size_t len_a = b.begin - a.begin, len_b = pc - b.begin;
-          if (len_a == len_b &&
-              std::equal(code.begin() + static_cast<std::ptrdiff_t>(a.begin),
-                         code.begin() + static_cast<std::ptrdiff_t>(b.begin),
-                         code.begin() + static_cast<std::ptrdiff_t>(b.begin))) {
-            return square(a.v);
-          }
-          return mul(a.v, b.v);
-        });
-        break;
-      case Op::DIV: binary([](auto& a, auto& b) { return mul(a.v, reciprocal(b.v)); }); break;
-      case Op::NEG: st.back().v = {-st.back().v.hi, -st.back().v.lo}; break;
-      case Op::POW:
-        binary([](auto& a, auto& b) {
-          if (b.v.lo == b.v.hi && b.v.lo == 2.0) return square(a.v);
-          if (b.v.lo == b.v.hi && a.v.lo >= 0.0 && b.v.lo > 0.0) {
-            double p = b.v.lo;
-            return monotone(a.v, [p](double x) { return std::pow(x, p); }, true);
-          }
-          return Interval::everything();
-        });
-        break;
-      case Op::SQRT:
-        st.back().v = st.back().v.hi < 0.0 ? Interval::everything()
-                      : monotone({std::max(0.0, st.back().v.lo), st.back().v.hi},
-                                 [](double x) { return std::sqrt(x); }, true);
-        break;
-      case Op::EXP: st.back().v = monotone(st.back().v, [](double x) { return std::exp(x); }, true); break;
-      case Op::LOG:
-        st.back().v = st.back().v.lo > 0.0
-                      ? monotone(st.back().v, [](double x) { return std::log(x); }, true)
-                      : Interval::everything();
-        break;
-      case Op::SIN: case Op::COS: st.back().v = {-1.0, 1.0}; break;
-      case Op::ABS: {
-        Interval a = st.back().v;
-        if (a.lo >= 0) break;
-        if (a.hi <= 0) { st.back().v = {-a.hi, -a.lo}; break; }
-        st.back().v = {0.0, std::max(-a.lo, a.hi)};
+      case Op::ADD: case Op::SUB: case Op::MUL: case Op::DIV: case Op::POW: case Op::ATAN2: {
+        const Entry b = st.back();
+        st.pop_back();
+        Entry& a = st.back();
+        const std::size_t len_a = b.begin - a.begin, len_b = pc - b.begin;
+        const bool same = len_a == len_b &&
+                          std::equal(code.begin() + static_cast<std::ptrdiff_t>(a.begin),
+                                     code.begin() + static_cast<std::ptrdiff_t>(b.begin),
+                                     code.begin() + static_cast<std::ptrdiff_t>(b.begin));
+        a.v = binary(in.op, a.v, b.v, same);
         break;
       }
-      case Op::MIN: case Op::MAX: {
-        std::size_t n = in.arity;
-        Interval r = st[st.size() - n].v;
-        std::size_t begin = st[st.size() - n].begin;
-        for (std::size_t i = st.size() - n + 1; i < st.size(); ++i) {
-          const Interval& x = st[i].v;
-          r = in.op == Op::MIN ? Interval{std::min(r.lo, x.lo), std::min(r.hi, x.hi)}
-                               : Interval{std::max(r.lo, x.lo), std::max(r.hi, x.hi)};
-        }
+      case Op::MIN: case Op::MAX: case Op::EXTERNAL: {
+        const std::size_t n = in.arity;
+        const std::size_t begin = n ? st[st.size() - n].begin : pc;
+        const Interval r = nary(in, std::span<const Entry>(st.data() + st.size() - n, n), ctx);
         st.resize(st.size() - n);
         st.push_back({r, begin});
         break;
       }
-      case Op::EXTERNAL: {
-        std::size_t n = in.arity;
-        std::size_t begin = n ? st[st.size() - n].begin : pc;
-        Interval r = Interval::everything();
-        const core::ExternalFunction& f = (*ctx.externals)[static_cast<std::size_t>(in.index)];
-        if (f.bounds != nullptr && n <= 16) {
-          double lo[16], hi[16], out_lo = 0, out_hi = 0;
-          for (std::size_t i = 0; i < n; ++i) {
-            lo[i] = st[st.size() - n + i].v.lo;
-            hi[i] = st[st.size() - n + i].v.hi;
-          }
-          if (f.bounds(lo, hi, static_cast<int>(n), &out_lo, &out_hi) == 0) r = {out_lo, out_hi};
-        }
-        st.resize(st.size() - n);
-        st.push_back({r, begin});
-        break;
-      }
-      default: {
-        // tan, atan2: no useful bound here.
-        std::size_t n = in.op == Op::ATAN2 ? 2 : 1;
-        std::size_t begin = st[st.size() - n].begin;
-        st.resize(st.size() - n);
-        st.push_back({in.op == Op::ATAN2 ? Interval{-M_PI, M_PI} : Interval::everything(), begin});
-      }
+      default: st.back().v = unary(in.op, st.back().v);
     }
     if (std::isnan(st.back().v.lo) || std::isnan(st.back().v.hi)) st.back().v = Interval::everything();
   }

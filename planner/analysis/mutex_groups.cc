@@ -1,5 +1,7 @@
 #include "planner/analysis/mutex_groups.h"
 
+#include "planner/analysis/analysis_counts.h"
+
 #include <algorithm>
 #include <numeric>
 
@@ -90,6 +92,7 @@ std::vector<AtomId> required_atoms(const Condition& c) {
 }
 
 std::vector<AtomGroup> find_exactly_one_groups(const core::Task& task) {
+  ++analysis_counts().exactly_one_groups;
   std::vector<Change> changes = all_changes(task);
   // Candidates: atoms connected by "requires and deletes one, adds another".
   Components comp(task.atom_names.size());

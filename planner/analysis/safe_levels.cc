@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "planner/analysis/affine.h"
+#include "planner/analysis/analysis_counts.h"
 #include "planner/analysis/interval.h"
 #include "planner/analysis/task_bounds.h"
 
@@ -32,13 +33,14 @@ bool collect_tests(const Condition& c, std::int32_t x, std::size_t n, bool highe
 
 }  // namespace
 
-SafeLevels::SafeLevels(const core::Task& task, const VariableRoles& roles, double horizon) {
+SafeLevels::SafeLevels(const core::Task& task, const VariableRoles& roles, const TaskBounds& bounds) {
+  ++analysis_counts().safe_levels;
   const std::size_t n = task.numvar_names.size();
   level_.assign(n, SafeLevel{});
   higher_.assign(n, false);
-  deadline_ = goal_deadline(task, horizon);
+  deadline_ = bounds.deadline;
   if (!std::isfinite(deadline_)) return;
-  const std::vector<Interval> box = constraint_box(task);
+  const std::vector<Interval>& box = bounds.box;
   const std::vector<bool> discrete = discretely_changed(task);
   IntervalScratch scratch;
   IntervalContext ctx{box, Interval::everything(), Interval::everything(), &task.externals};

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "core/task/task.h"
+#include "planner/analysis/task_bounds.h"
 #include "planner/analysis/variable_roles.h"
 
 namespace pddl::planner {
@@ -29,7 +30,7 @@ struct SafeLevel {
 class SafeLevels {
  public:
   SafeLevels() = default;
-  SafeLevels(const core::Task& task, const VariableRoles& roles, double horizon);
+  SafeLevels(const core::Task& task, const VariableRoles& roles, const TaskBounds& bounds);
 
   // Can x at `value` no longer fail a test before the deadline, from time t?
   bool safe(std::size_t x, double value, double time) const {
@@ -39,6 +40,7 @@ class SafeLevels {
     return higher_[x] ? value >= l.bound + margin : value <= l.bound - margin;
   }
   bool any() const { return any_; }
+  bool level_known(std::size_t x) const { return x < level_.size() && level_[x].known; }
   double deadline() const { return deadline_; }
 
  private:

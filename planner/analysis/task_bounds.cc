@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "planner/analysis/affine.h"
+#include "planner/analysis/analysis_counts.h"
 #include "planner/analysis/effect_blocks.h"
 #include "planner/analysis/mutex_groups.h"
 #include "planner/analysis/variable_roles.h"
@@ -61,12 +62,14 @@ void collect_bounds(const Condition& c, std::vector<Interval>& box) {
 }  // namespace
 
 std::vector<Interval> constraint_box(const core::Task& task) {
+  ++analysis_counts().constraint_box;
   std::vector<Interval> box(task.numvar_names.size(), Interval::everything());
   for (const Condition& c : task.global_constraints) collect_bounds(c, box);
   return box;
 }
 
 std::vector<double> clock_rates(const core::Task& task) {
+  ++analysis_counts().clock_rates;
   const std::size_t n = task.numvar_names.size();
   std::vector<double> rate(n, std::numeric_limits<double>::quiet_NaN());
   std::vector<int> writers(n, 0);
@@ -108,8 +111,7 @@ std::vector<std::size_t> sole_action_achievers(const core::Task& task, core::Ato
   return out;
 }
 
-double goal_deadline(const core::Task& task, double horizon) {
-  const std::vector<double> rate = clock_rates(task);
+double goal_deadline(const core::Task& task, const std::vector<double>& rate, double horizon) {
   const std::size_t n = task.numvar_names.size();
   double deadline = horizon;
   for (core::AtomId goal : required_atoms(task.goal)) {
@@ -132,24 +134,33 @@ double goal_deadline(const core::Task& task, double horizon) {
   return deadline;
 }
 
-bool metric_increments_nonnegative(const core::Task& task, double horizon) {
+TaskBounds find_task_bounds(const core::Task& task, double horizon) {
+  TaskBounds b;
+  b.box = constraint_box(task);
+  b.clock_rate = clock_rates(task);
+  b.horizon = horizon;
+  b.deadline = goal_deadline(task, b.clock_rate, horizon);
+  b.clock_box = b.box;
+  for (std::size_t x = 0; x < b.box.size(); ++x) {
+    const double r = b.clock_rate[x];
+    if (std::isnan(r) || std::isnan(task.initial_values[x])) continue;
+    const double a = task.initial_values[x], end = a + r * b.deadline;
+    b.clock_box[x] = intersect(b.clock_box[x], {std::min(a, end), std::max(a, end)});
+  }
+  return b;
+}
+
+bool metric_increments_nonnegative(const core::Task& task, const TaskBounds& bounds) {
+  ++analysis_counts().metric_sign;
   if (!task.metric) return true;  // total time
   const auto& code = task.metric->expr.code;
   if (code.size() == 1 && code[0].op == Op::TIME) return task.metric->minimize;
   if (code.size() != 1 || code[0].op != Op::VAR) return false;
   const core::NumVarId m(code[0].index);
   const double sign = task.metric->minimize ? 1.0 : -1.0;  // the searched quantity is sign * m
-  const std::size_t n = task.numvar_names.size();
-  std::vector<Interval> box = constraint_box(task);
-  const std::vector<double> rate = clock_rates(task);
-  const double deadline = goal_deadline(task, horizon);
-  for (std::size_t x = 0; x < n; ++x) {
-    if (std::isnan(rate[x]) || std::isnan(task.initial_values[x])) continue;
-    const double a = task.initial_values[x], b = a + rate[x] * deadline;
-    box[x] = intersect(box[x], {std::min(a, b), std::max(a, b)});
-  }
   IntervalScratch scratch;
-  IntervalContext ctx{box, Interval{0.0, deadline}, Interval{0.0, horizon}, &task.externals};
+  IntervalContext ctx{bounds.clock_box, Interval{0.0, bounds.deadline}, Interval{0.0, bounds.horizon},
+                      &task.externals};
   auto nonnegative = [&](const core::NumExpr& e, double s) {
     Interval v = evaluate_interval(e, ctx, scratch);
     return s > 0 ? v.lo >= 0.0 : v.hi <= 0.0;

@@ -1,6 +1,7 @@
 // Facts about a grounded task that several parts of the planner read off
-// once: the box that global constraints put on single fluents, the
-// clock-like fluents, and the latest time by which a goal can be reached.
+// once (task_facts.h): the box that global constraints put on single
+// fluents, the clock-like fluents, and the latest time by which a goal can
+// be reached.
 #pragma once
 
 #include <vector>
@@ -29,7 +30,20 @@ std::vector<std::size_t> sole_action_achievers(const core::Task& task, core::Ato
 // horizon, or earlier when every achiever of some goal atom (a goal atom
 // that only actions add) requires a clock-like fluent to be at most a bound,
 // as the rover's arrive requires clock <= t-max.
-double goal_deadline(const core::Task& task, double horizon);
+double goal_deadline(const core::Task& task, const std::vector<double>& clock_rate, double horizon);
+
+// The bounds above, computed once.
+struct TaskBounds {
+  std::vector<Interval> box;        // constraint_box()
+  std::vector<double> clock_rate;   // clock_rates()
+  double horizon = 0.0;
+  double deadline = 0.0;            // goal_deadline()
+  // The box with every clock-like fluent narrowed to the values it takes
+  // between time 0 and the deadline: what holds on every path to a goal.
+  std::vector<Interval> clock_box;
+};
+
+TaskBounds find_task_bounds(const core::Task& task, double horizon);
 
 // Can the metric the search minimises (the metric, negated when maximised;
 // total time without one) never decrease along a transition? Proven when it
@@ -41,6 +55,6 @@ double goal_deadline(const core::Task& task, double horizon);
 // every transition before the goal deadline, which covers every path to a
 // goal: what A* needs. False means "not proven": the search then relies on
 // its check of every increment (which it makes either way).
-bool metric_increments_nonnegative(const core::Task& task, double horizon);
+bool metric_increments_nonnegative(const core::Task& task, const TaskBounds& bounds);
 
 }  // namespace pddl::planner

@@ -4,6 +4,7 @@
 #include <map>
 #include <optional>
 
+#include "planner/analysis/analysis_counts.h"
 #include "planner/analysis/effect_blocks.h"
 #include "planner/analysis/interval.h"
 #include "planner/analysis/task_bounds.h"
@@ -191,11 +192,128 @@ bool grows_with_shift(const NumExpr& e, const Analysis& an, const IntervalContex
 
 }  // namespace
 
-TimeShift find_time_shift(const core::Task& task, const VariableRoles& roles, double horizon) {
+namespace {
+
+// The conditions of the task: those the rest of the task reacts to (events,
+// processes, effect conditions, axioms) and those that must hold (action
+// preconditions, global constraints, the goal).
+struct TaskConditions {
+  std::vector<const Condition*> reactive, must_hold;
+};
+
+TaskConditions task_conditions(const core::Task& task) {
+  TaskConditions c;
+  for (const auto& a : task.actions) {
+    c.must_hold.push_back(&a.precondition);
+    for (const auto& e : a.effects) c.reactive.push_back(&e.condition);
+  }
+  for (const auto& e : task.events) {
+    c.reactive.push_back(&e.precondition);
+    for (const auto& es : e.effects) c.reactive.push_back(&es.condition);
+  }
+  for (const auto& p : task.processes) c.reactive.push_back(&p.precondition);
+  for (const auto& ax : task.axioms) c.reactive.push_back(&ax.body);
+  for (const auto& gc : task.global_constraints) c.must_hold.push_back(&gc);
+  c.must_hold.push_back(&task.goal);
+  return c;
+}
+
+// Fills companion[y] with the clock rate of every fluent y compared with a
+// clock (0: none). False when a comparison mixes clocks of different rates.
+bool find_companions(const Condition& c, const std::vector<double>& rate, const std::vector<double>& clocks,
+                     std::vector<double>& companion) {
+  if (c.kind != Condition::Kind::COMPARE) {
+    for (const Condition& k : c.kids)
+      if (!find_companions(k, rate, clocks, companion)) return false;
+    return true;
+  }
+  double clock_rate = 0.0;
+  std::vector<std::int32_t> others;
+  for (const NumExpr* side : {&c.comparison.lhs, &c.comparison.rhs}) {
+    for (const core::Instr& in : side->code) {
+      if (in.op != Op::VAR) continue;
+      const double r = rate[static_cast<std::size_t>(in.index)];
+      if (r > 0 && !std::isnan(clocks[static_cast<std::size_t>(in.index)])) {
+        if (clock_rate != 0.0 && clock_rate != r) return false;
+        clock_rate = r;
+      } else {
+        others.push_back(in.index);
+      }
+    }
+  }
+  if (clock_rate == 0.0) return true;
+  for (std::int32_t y : others) {
+    double& c_rate = companion[static_cast<std::size_t>(y)];
+    if (c_rate != 0.0 && c_rate != clock_rate) return false;
+    c_rate = clock_rate;
+  }
+  return true;
+}
+
+// Discrete effects may not read a shifted fluent or the time, nor reset a
+// shifted fluent: only increase or decrease one by a constant.
+bool effects_keep_the_shift(const core::Task& task, const Analysis& an, const std::vector<double>& rate) {
+  auto ok = [&](const core::EffectSet& es) {
+    for (const core::NumericEffect& ne : es.numeric) {
+      if (an.reads_shifted(ne.value) || !an.linear(ne.value)) return false;
+      if (rate[ne.var.index()] != 0.0 &&
+          (ne.op == core::AssignOp::ASSIGN || ne.op == core::AssignOp::SCALE_UP ||
+           ne.op == core::AssignOp::SCALE_DOWN || !ne.value.is_constant())) {
+        return false;
+      }
+    }
+    return true;
+  };
+  for (const auto& a : task.actions)
+    for (const auto& e : a.effects)
+      if (!ok(e)) return false;
+  for (const auto& ev : task.events)
+    for (const auto& e : ev.effects)
+      if (!ok(e)) return false;
+  return true;
+}
+
+// Rates are shift-free, except the accumulator's, which may only grow with
+// the shift. Empty when they are; else the reason.
+std::string rates_keep_the_shift(const core::Task& task, const Analysis& an, std::int32_t accumulator,
+                                 const TaskBounds& bounds) {
+  IntervalScratch scratch;
+  IntervalContext ctx{bounds.clock_box, Interval::everything(), Interval::everything(), &task.externals};
+  for (const auto& p : task.processes) {
+    for (const auto& r : p.rates) {
+      if (!an.linear(r.rate)) return "a rate reads the time";
+      if (!an.reads_shifted(r.rate)) continue;
+      if (r.var.value() != accumulator) return "a rate other than the metric's reads a clock";
+      if (!grows_with_shift(r.rate, an, ctx, scratch)) {
+        return "the metric's rate may fall with the shift (only c * numerator / falling denominator is recognised)";
+      }
+    }
+  }
+  return "";
+}
+
+// The metric's accumulator (-1 for total time), or a reason the metric
+// rules the shift out.
+std::string shift_metric(const core::Task& task, const VariableRoles& roles, std::int32_t& accumulator) {
+  accumulator = -1;
+  if (!task.metric) return "";
+  const auto& code = task.metric->expr.code;
+  if (!task.metric->minimize) return "the metric is maximised";
+  if (auto f = single_fluent(task.metric->expr); f && roles.role[f->index()] == VarRole::METRIC_ONLY) {
+    accumulator = f->value();
+  } else if (!(code.size() == 1 && code[0].op == Op::TIME)) {
+    return "the metric is not an accumulator or total-time";
+  }
+  return "";
+}
+
+}  // namespace
+
+TimeShift find_time_shift(const core::Task& task, const VariableRoles& roles, const TaskBounds& bounds) {
+  ++analysis_counts().time_shift;
   TimeShift out;
   const std::size_t n = task.numvar_names.size();
-  out.rate.assign(n, 0.0);
-  auto off = [&](const char* why) {
+  auto off = [&](const std::string& why) {
     out.enabled = false;
     out.why_not = why;
     out.rate.assign(n, 0.0);
@@ -203,70 +321,21 @@ TimeShift find_time_shift(const core::Task& task, const VariableRoles& roles, do
   };
   if (!task.timed_effects.empty()) return off("timed effects happen at absolute times");
   if (!task.durative_actions.empty()) return off("durative actions are not covered");
-  // The metric: total-time or an accumulator carried in g.
   std::int32_t accumulator = -1;
-  if (task.metric) {
-    const auto& code = task.metric->expr.code;
-    if (!task.metric->minimize) return off("the metric is maximised");
-    if (auto f = single_fluent(task.metric->expr); f && roles.role[f->index()] == VarRole::METRIC_ONLY) {
-      accumulator = f->value();
-    } else if (!(code.size() == 1 && code[0].op == Op::TIME)) {
-      return off("the metric is not an accumulator or total-time");
-    }
-  }
+  if (std::string why = shift_metric(task, roles, accumulator); !why.empty()) return off(why);
 
   // The shifted fluents: clocks, then what is compared with them.
-  const std::vector<double> clocks = clock_rates(task);
+  const std::vector<double>& clocks = bounds.clock_rate;
+  out.rate.assign(n, 0.0);
   for (std::size_t x = 0; x < n; ++x)
     if (!std::isnan(clocks[x]) && clocks[x] > 0) out.rate[x] = clocks[x];
-  std::vector<const Condition*> reactive, must_hold;
-  for (const auto& a : task.actions) {
-    must_hold.push_back(&a.precondition);
-    for (const auto& e : a.effects) reactive.push_back(&e.condition);
-  }
-  for (const auto& e : task.events) {
-    reactive.push_back(&e.precondition);
-    for (const auto& es : e.effects) reactive.push_back(&es.condition);
-  }
-  for (const auto& p : task.processes) reactive.push_back(&p.precondition);
-  for (const auto& ax : task.axioms) reactive.push_back(&ax.body);
-  for (const auto& gc : task.global_constraints) must_hold.push_back(&gc);
-  must_hold.push_back(&task.goal);
-
-  const std::vector<bool> continuous = continuously_changed(task);
+  const TaskConditions conditions = task_conditions(task);
   std::vector<double> companion(n, 0.0);
-  auto scan = [&](const Condition& c, auto&& self) -> bool {
-    if (c.kind == Condition::Kind::COMPARE) {
-      double clock_rate = 0.0;
-      std::vector<std::int32_t> others;
-      for (const NumExpr* side : {&c.comparison.lhs, &c.comparison.rhs}) {
-        for (const core::Instr& in : side->code) {
-          if (in.op != Op::VAR) continue;
-          double r = out.rate[static_cast<std::size_t>(in.index)];
-          if (r > 0 && !std::isnan(clocks[static_cast<std::size_t>(in.index)])) {
-            if (clock_rate != 0.0 && clock_rate != r) return false;
-            clock_rate = r;
-          } else {
-            others.push_back(in.index);
-          }
-        }
-      }
-      if (clock_rate == 0.0) return true;
-      for (std::int32_t y : others) {
-        double& c_rate = companion[static_cast<std::size_t>(y)];
-        if (c_rate != 0.0 && c_rate != clock_rate) return false;
-        c_rate = clock_rate;
-      }
-      return true;
-    }
-    for (const Condition& k : c.kids)
-      if (!self(k, self)) return false;
-    return true;
-  };
-  for (const auto* list : {&reactive, &must_hold})
+  for (const auto* list : {&conditions.reactive, &conditions.must_hold})
     for (const Condition* c : *list)
-      if (!scan(*c, scan)) return off("a comparison mixes clocks of different rates");
+      if (!find_companions(*c, out.rate, clocks, companion)) return off("a comparison mixes clocks of different rates");
   // Companions change only by constant steps, and not continuously.
+  const std::vector<bool> continuous = continuously_changed(task);
   for (std::size_t y = 0; y < n; ++y) {
     if (companion[y] == 0.0) continue;
     if (static_cast<std::int32_t>(y) == accumulator || continuous[y]) {
@@ -274,52 +343,16 @@ TimeShift find_time_shift(const core::Task& task, const VariableRoles& roles, do
     }
     out.rate[y] = companion[y];
   }
-  auto each_effect = [&](auto&& fn) {
-    for (const auto& a : task.actions)
-      for (const auto& e : a.effects) fn(e);
-    for (const auto& ev : task.events)
-      for (const auto& e : ev.effects) fn(e);
-  };
-  bool effects_ok = true;
   Analysis an(task, out.rate);
-  each_effect([&](const core::EffectSet& es) {
-    for (const core::NumericEffect& ne : es.numeric) {
-      if (an.reads_shifted(ne.value) || !an.linear(ne.value)) effects_ok = false;
-      if (out.rate[ne.var.index()] != 0.0 &&
-          (ne.op == core::AssignOp::ASSIGN || ne.op == core::AssignOp::SCALE_UP ||
-           ne.op == core::AssignOp::SCALE_DOWN || !ne.value.is_constant())) {
-        effects_ok = false;
-      }
-    }
-  });
-  if (!effects_ok) return off("an effect reads the time or a clock, or resets a shifted fluent");
-
+  if (!effects_keep_the_shift(task, an, out.rate)) {
+    return off("an effect reads the time or a clock, or resets a shifted fluent");
+  }
   std::string why;
-  for (const Condition* c : reactive)
-    if (!an.condition_ok(*c, false, why)) return off(why.c_str());
-  for (const Condition* c : must_hold)
-    if (!an.condition_ok(*c, true, why)) return off(why.c_str());
-
-  // Rates: shift-free, except the accumulator's, which may only grow.
-  const double deadline = goal_deadline(task, horizon);
-  std::vector<Interval> box = constraint_box(task);
-  for (std::size_t x = 0; x < n; ++x) {
-    if (std::isnan(clocks[x]) || !(clocks[x] > 0) || std::isnan(task.initial_values[x])) continue;
-    const double c0 = task.initial_values[x];
-    box[x] = intersect(box[x], {c0, std::isfinite(deadline) ? c0 + clocks[x] * deadline : Interval{}.hi});
-  }
-  IntervalScratch scratch;
-  IntervalContext ctx{box, Interval::everything(), Interval::everything(), &task.externals};
-  for (const auto& p : task.processes) {
-    for (const auto& r : p.rates) {
-      if (!an.linear(r.rate)) return off("a rate reads the time");
-      if (!an.reads_shifted(r.rate)) continue;
-      if (r.var.value() != accumulator) return off("a rate other than the metric's reads a clock");
-      if (!grows_with_shift(r.rate, an, ctx, scratch)) {
-        return off("the metric's rate may fall with the shift (only c * numerator / falling denominator is recognised)");
-      }
-    }
-  }
+  for (const Condition* c : conditions.reactive)
+    if (!an.condition_ok(*c, false, why)) return off(why);
+  for (const Condition* c : conditions.must_hold)
+    if (!an.condition_ok(*c, true, why)) return off(why);
+  if (std::string w = rates_keep_the_shift(task, an, accumulator, bounds); !w.empty()) return off(w);
   out.enabled = true;
   return out;
 }

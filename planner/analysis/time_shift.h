@@ -34,6 +34,7 @@
 #include <vector>
 
 #include "core/task/task.h"
+#include "planner/analysis/task_bounds.h"
 #include "planner/analysis/variable_roles.h"
 
 namespace pddl::planner {
@@ -44,6 +45,6 @@ struct TimeShift {
   std::string why_not;       // when disabled: the first reason found
 };
 
-TimeShift find_time_shift(const core::Task& task, const VariableRoles& roles, double horizon);
+TimeShift find_time_shift(const core::Task& task, const VariableRoles& roles, const TaskBounds& bounds);
 
 }  // namespace pddl::planner

@@ -1,5 +1,7 @@
 #include "planner/analysis/variable_roles.h"
 
+#include "planner/analysis/analysis_counts.h"
+
 #include <algorithm>
 #include <vector>
 
@@ -259,6 +261,7 @@ std::vector<bool> continuously_changed(const core::Task& task) {
 }
 
 VariableRoles analyse_variables(const core::Task& task, bool use_dominance) {
+  ++analysis_counts().variable_roles;
   std::vector<Facts> facts(task.numvar_names.size());
   Walker(task, facts).run();
 

@@ -13,6 +13,7 @@
 
 #include "core/task/state.h"
 #include "core/task/task.h"
+#include "planner/analysis/task_facts.h"
 
 namespace pddl::planner {
 
@@ -47,7 +48,9 @@ struct HeuristicOptions {
 // "auto" ("progress" where the progress bound applies, else "trr"),
 // "goal-count" (inadmissible, for the satisficing mode). nullptr for an
 // unknown name.
+// The heuristics read the facts of analysis/task_facts.h, which must outlive
+// them.
 std::unique_ptr<Heuristic> make_heuristic(const std::string& name, const core::Task& task,
-                                          const HeuristicOptions& options);
+                                          const TaskFacts& facts, const HeuristicOptions& options);
 
 }  // namespace pddl::planner

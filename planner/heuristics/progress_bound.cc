@@ -6,9 +6,6 @@
 #include <optional>
 
 #include "core/task/expression.h"
-#include "planner/analysis/affine.h"
-#include "planner/analysis/task_bounds.h"
-#include "planner/analysis/variable_roles.h"
 
 namespace pddl::planner {
 
@@ -25,119 +22,30 @@ constexpr std::size_t kMaxSlices = 4096;
 
 }  // namespace
 
-ProgressBound::ProgressBound(const core::Task& task, core::NumVarId accumulator,
-                             const AtomGroup* modes, const std::vector<Interval>& constraint_box,
-                             const std::vector<double>& clock_rate, double horizon, double dt)
-    : task_(task), accumulator_(accumulator), modes_(modes), constraint_box_(constraint_box),
-      clock_rate_(clock_rate), horizon_(horizon) {
-  const std::size_t n = task.numvar_names.size();
-  // Fluents only processes change.
-  const std::vector<bool> discrete = discretely_changed(task);
-  const std::vector<bool> continuous = continuously_changed(task);
-
-  goal_atoms_ = required_atoms(task.goal);
-  achievers_.resize(goal_atoms_.size());
-  for (std::size_t g = 0; g < goal_atoms_.size(); ++g) achievers_[g] = sole_action_achievers(task, goal_atoms_[g]);
-
-  for (std::size_t xi = 0; xi < n; ++xi) {
-    if (discrete[xi] || !continuous[xi] || !std::isnan(clock_rate_[xi])) continue;
-    if (static_cast<std::int32_t>(xi) == accumulator_.value()) continue;
-    Candidate cand;
-    cand.x = core::NumVarId(static_cast<std::int32_t>(xi));
-    for (std::size_t g = 0; g < goal_atoms_.size(); ++g) {
-      for (std::size_t k = 0; k < achievers_[g].size(); ++k) {
-        std::size_t a = achievers_[g][k];
-        for (const core::Comparison* cmp : top_level_comparisons(task.actions[a].precondition)) {
-          if (auto b = bound_on(*cmp, static_cast<std::int32_t>(xi), n)) {
-            cand.needs.push_back({g, b->lower, b->root});
-            cand.achiever_of.push_back(k);
-          }
+ProgressBound::ProgressBound(const core::Task& task, const TaskFacts& facts, double dt)
+    : task_(task), progress_(*facts.progress), accumulator_(facts.progress->accumulator),
+      modes_(progress_.mode_group >= 0 ? &facts.groups[static_cast<std::size_t>(progress_.mode_group)] : nullptr),
+      constraint_box_(facts.bounds.box), clock_rate_(facts.bounds.clock_rate), horizon_(facts.bounds.horizon) {
+  const std::size_t goals = progress_.goal_atoms.size();
+  achievers_.resize(fluents().size());
+  for (std::size_t ci = 0; ci < fluents().size(); ++ci) {
+    const ProgressFluent& c = fluents()[ci];
+    achievers_[ci].resize(goals);
+    for (std::size_t g = 0; g < goals; ++g) {
+      achievers_[ci][g].resize(progress_.achievers[g].size());
+      for (std::size_t k = 0; k < progress_.achievers[g].size(); ++k) {
+        Achiever& ach = achievers_[ci][g][k];
+        const auto& lm = c.landmark[g][k];
+        if (lm && modes_) {
+          ach.dwell_mode = static_cast<std::size_t>(std::find(modes_->begin(), modes_->end(), lm->dwell_mode) -
+                                                    modes_->begin());
         }
-      }
-    }
-    if (cand.needs.empty()) continue;
-    for (const auto& p : task.processes) {
-      for (const auto& r : p.rates) {
-        if (r.var != cand.x) continue;
-        for (const core::Instr& in : r.rate.code) {
-          if (in.op == Op::VAR &&
-              std::find(cand.split_vars.begin(), cand.split_vars.end(), in.index) == cand.split_vars.end()) {
-            cand.split_vars.push_back(in.index);
-          }
-        }
-      }
-    }
-    candidates_.push_back(std::move(cand));
-  }
-
-  // Clock-like fluents that every achiever of a goal atom bounds from above.
-  clock_bound_.assign(goal_atoms_.size(), std::vector<double>(n, kInf));
-  for (std::size_t g = 0; g < goal_atoms_.size(); ++g) {
-    if (achievers_[g].empty()) continue;
-    for (std::size_t xi = 0; xi < n; ++xi) {
-      if (std::isnan(clock_rate_[xi]) || clock_rate_[xi] <= 0) continue;
-      double worst = -kInf;
-      for (std::size_t a : achievers_[g]) {
-        double best = kInf;
-        for (const core::Comparison* cmp : top_level_comparisons(task.actions[a].precondition)) {
-          auto b = bound_on(*cmp, static_cast<std::int32_t>(xi), n);
-          if (b && !b->lower) best = std::min(best, b->root);
-        }
-        worst = std::max(worst, best);
-      }
-      clock_bound_[g][xi] = worst;
-    }
-  }
-
-  // Dwell landmarks per achiever (needs an exactly-one mode group).
-  dwell_.resize(candidates_.size());
-  dwell_mode_index_.resize(candidates_.size());
-  for (std::size_t ci = 0; ci < candidates_.size(); ++ci) {
-    dwell_[ci].resize(goal_atoms_.size());
-    dwell_mode_index_[ci].resize(goal_atoms_.size());
-    for (std::size_t g = 0; g < goal_atoms_.size(); ++g) {
-      dwell_[ci][g].resize(achievers_[g].size());
-      dwell_mode_index_[ci][g].assign(achievers_[g].size(), 0);
-      if (!modes_) continue;
-      for (std::size_t k = 0; k < achievers_[g].size(); ++k) {
-        auto& lm = dwell_[ci][g][k];
-        lm = find_dwell_landmark(task, candidates_[ci].x, achievers_[g][k], *modes_, constraint_box_);
-        if (lm) {
-          dwell_mode_index_[ci][g][k] = static_cast<std::size_t>(
-              std::find(modes_->begin(), modes_->end(), lm->dwell_mode) - modes_->begin());
-        }
-      }
-    }
-  }
-  // Kinematic chains per achiever, sized by the progress the initial state needs.
-  kinematic_.resize(candidates_.size());
-  kinematic_progress_.resize(candidates_.size());
-  schedules_.resize(candidates_.size());
-  for (std::size_t ci = 0; ci < candidates_.size(); ++ci) {
-    const Candidate& c = candidates_[ci];
-    kinematic_[ci].resize(goal_atoms_.size());
-    kinematic_progress_[ci].resize(goal_atoms_.size());
-    schedules_[ci].resize(goal_atoms_.size());
-    for (std::size_t g = 0; g < goal_atoms_.size(); ++g) {
-      kinematic_[ci][g].resize(achievers_[g].size());
-      kinematic_progress_[ci][g].assign(achievers_[g].size(), 0.0);
-      schedules_[ci][g].resize(achievers_[g].size());
-      for (std::size_t k = 0; k < achievers_[g].size(); ++k) {
-        double most = 0.0;
-        for (std::size_t i = 0; i < c.needs.size(); ++i) {
-          const Need& need = c.needs[i];
-          if (need.goal_atom != g || c.achiever_of[i] != k) continue;
-          const double x0 = task.initial_values[c.x.index()];
-          most = std::max(most, need.from_below ? need.threshold - x0 : x0 - need.threshold);
-        }
-        if (!(most > 0.0) || !std::isfinite(most)) continue;
-        const auto& lm = dwell_[ci][g][k];
-        const DwellLandmark* landmark = lm ? &*lm : nullptr;
-        auto chain = find_kinematic_chain(task, c.x, achievers_[g][k], landmark, modes_, constraint_box_,
-                                          clock_rate_);
+        const auto& chain = c.chain[g][k];
         if (!chain) continue;
-        const double gain = landmark ? landmark->gain : kInf;
-        auto& kin = kinematic_[ci][g][k].emplace(*chain, dt, std::min(gain, 1.01 * most + 1.0));
+        // Kinematic tables sized by the progress the initial state needs.
+        const double most = 1.01 * c.initial_need[g][k] + 1.0;
+        const double gain = lm ? lm->gain : kInf;
+        auto& kin = ach.kinematic.emplace(*chain, dt, std::min(gain, most));
         // A speed bound the lattice proves holds in every reachable state:
         // it tightens the box every slice is evaluated over.
         const double cap = kin.speed_cap(task.initial_values[chain->speed.index()],
@@ -145,23 +53,24 @@ ProgressBound::ProgressBound(const core::Task& task, core::NumVarId accumulator,
         kin.use_speed_cap(cap);
         Interval& box = constraint_box_[chain->speed.index()];
         box.hi = std::min(box.hi, cap);
-        kinematic_progress_[ci][g][k] = 1.01 * most + 1.0;
+        ach.kinematic_progress = most;
       }
     }
   }
-  profiles_.resize(candidates_.size() * goal_atoms_.size());
+  profiles_.resize(fluents().size() * goals);
 }
 
 double ProgressBound::in_order(std::size_t ci, std::size_t g, std::size_t k, const Profile& prof,
                                const core::State& s, double progress, double theta) {
-  auto& kin = kinematic_[ci][g][k];
-  const auto& lm = dwell_[ci][g][k];
+  Achiever& ach = achievers_[ci][g][k];
+  auto& kin = ach.kinematic;
+  const auto& lm = fluents()[ci].landmark[g][k];
   if (!kin || !lm || !std::isfinite(theta) || prof.slices.empty()) return 0.0;
-  auto& schedule = schedules_[ci][g][k];
+  auto& schedule = ach.schedule;
   if (!schedule) {
     SliceRates rates;
     rates.width = prof.width > 0 ? prof.width : prof.slices.front().t1 - prof.slices.front().t0;
-    const std::size_t mode = dwell_mode_index_[ci][g][k];
+    const std::size_t mode = ach.dwell_mode;
     for (const Slice& sl : prof.slices) {
       rates.kappa.push_back(std::isfinite(sl.kappa) ? sl.kappa : 0.0);
       rates.dwell.push_back(std::isfinite(sl.mode_rate[mode]) ? sl.mode_rate[mode] : 0.0);
@@ -170,92 +79,96 @@ double ProgressBound::in_order(std::size_t ci, std::size_t g, std::size_t k, con
         rates.gamma[j].push_back(sl.gamma[j]);
       }
     }
-    const double most = kinematic_progress_[ci][g][k];
+    const double most = ach.kinematic_progress;
     const int pairs = static_cast<int>(std::ceil(most / lm->gain));
     schedule.emplace(std::move(rates), *kin, lm->gain, lm->per_reset(), most, pairs);
   }
-  const int resets = static_cast<int>(lm->resets_needed(s, candidates_[ci].x, theta));
+  const int resets = static_cast<int>(lm->resets_needed(s, fluents()[ci].x, theta));
   const bool in_dwell = s.atoms[lm->dwell_mode.index()];
   const double left = in_dwell ? lm->dwell_left(s) : 0.0;
   const double cap = constraint_box_[lm->companion.index()].hi - s.values[lm->companion.index()];
   return schedule->estimate(s, s.time, progress, resets, cap, in_dwell, left);
 }
 
-ProgressBound::Slice ProgressBound::slice(const Candidate& c, std::size_t goal, double t0, double t1) {
-  const std::size_t n = task_.numvar_names.size();
-  Slice out;
-  out.t0 = t0;
-  out.t1 = t1;
+// The box of slice [t0, t1]: the constraint box with every clock-like
+// fluent at its values in the slice, capped by the goal atom's achievers.
+void ProgressBound::slice_box(std::size_t goal, double t0, double t1) {
   box_ = constraint_box_;
-  for (std::size_t y = 0; y < n; ++y) {
+  for (std::size_t y = 0; y < box_.size(); ++y) {
     double r = clock_rate_[y];
     if (std::isnan(r)) continue;
     double a = clock_origin_[y] + r * t0, b = clock_origin_[y] + r * t1;
     box_[y] = {std::min(a, b), std::max(a, b)};
-    if (r > 0) box_[y].hi = std::min(box_[y].hi, clock_bound_[goal][y]);
+    if (r > 0) box_[y].hi = std::min(box_[y].hi, progress_.clock_bound[goal][y]);
   }
-  IntervalContext ctx{box_, Interval::everything(), Interval::everything(), &task_.externals};
-  auto rate_of = [&](const core::Process& p, core::NumVarId var) {
-    Interval sum = Interval::point(0.0);
-    for (const auto& r : p.rates) {
-      if (r.var != var) continue;
-      Interval v = evaluate_interval(r.rate, ctx, scratch_);
-      sum = {sum.lo + v.lo, sum.hi + v.hi};
-    }
-    return sum;
-  };
-  // Could a precondition hold (could), or must it hold (must), on the
-  // current piece while mode m is the member of the group that holds?
-  // Members other than m are false; other atoms may be anything.
-  auto member = [&](core::AtomId a) {
-    return modes_ && std::find(modes_->begin(), modes_->end(), a) != modes_->end();
-  };
-  auto sides = [&](const core::Comparison& cmp) {
-    return std::pair{evaluate_interval(cmp.lhs, ctx, scratch_), evaluate_interval(cmp.rhs, ctx, scratch_)};
-  };
-  auto could = [&](const Condition& cond, core::AtomId m, auto&& self) -> bool {
-    switch (cond.kind) {
-      case Condition::Kind::FALSE: return false;
-      case Condition::Kind::ATOM: return !member(cond.atom) || cond.atom == m;
-      case Condition::Kind::NOT_ATOM: return !member(cond.atom) || cond.atom != m;
-      case Condition::Kind::COMPARE: {
-        auto [l, r] = sides(cond.comparison);
-        return possibly(l, cond.comparison.op, r);
-      }
-      case Condition::Kind::AND:
-        return std::all_of(cond.kids.begin(), cond.kids.end(), [&](const Condition& k) { return self(k, m, self); });
-      case Condition::Kind::OR:
-        return std::any_of(cond.kids.begin(), cond.kids.end(), [&](const Condition& k) { return self(k, m, self); });
-      default: return true;
-    }
-  };
-  auto must = [&](const Condition& cond, core::AtomId m, auto&& self) -> bool {
-    switch (cond.kind) {
-      case Condition::Kind::TRUE: return true;
-      case Condition::Kind::ATOM: return member(cond.atom) && cond.atom == m;
-      case Condition::Kind::NOT_ATOM: return member(cond.atom) && cond.atom != m;
-      case Condition::Kind::COMPARE: {
-        // Surely true: its negation cannot hold anywhere on the piece.
-        auto [l, r] = sides(cond.comparison);
-        switch (cond.comparison.op) {
-          case core::CmpOp::LT: return l.hi < r.lo;
-          case core::CmpOp::LE: return l.hi <= r.lo;
-          case core::CmpOp::GT: return l.lo > r.hi;
-          case core::CmpOp::GE: return l.lo >= r.hi;
-          case core::CmpOp::EQ: return l.lo == l.hi && r.lo == r.hi && l.lo == r.lo;
-          case core::CmpOp::NE: return l.hi < r.lo || r.hi < l.lo;
-        }
-        return false;
-      }
-      case Condition::Kind::AND:
-        return std::all_of(cond.kids.begin(), cond.kids.end(), [&](const Condition& k) { return self(k, m, self); });
-      case Condition::Kind::OR:
-        return std::any_of(cond.kids.begin(), cond.kids.end(), [&](const Condition& k) { return self(k, m, self); });
-      default: return false;
-    }
-  };
+}
 
-  // Pieces along the first bounded fluent rho reads.
+Interval ProgressBound::rate_of(const core::Process& p, core::NumVarId var, const IntervalContext& ctx) {
+  Interval sum = Interval::point(0.0);
+  for (const auto& r : p.rates) {
+    if (r.var != var) continue;
+    Interval v = evaluate_interval(r.rate, ctx, scratch_);
+    sum = {sum.lo + v.lo, sum.hi + v.hi};
+  }
+  return sum;
+}
+
+bool ProgressBound::member(core::AtomId a) const {
+  return modes_ && std::find(modes_->begin(), modes_->end(), a) != modes_->end();
+}
+
+// Could a precondition hold on the current piece while mode m is the member
+// of the group that holds? Members other than m are false; other atoms may
+// be anything.
+bool ProgressBound::could_hold(const Condition& cond, core::AtomId m, const IntervalContext& ctx) {
+  switch (cond.kind) {
+    case Condition::Kind::FALSE: return false;
+    case Condition::Kind::ATOM: return !member(cond.atom) || cond.atom == m;
+    case Condition::Kind::NOT_ATOM: return !member(cond.atom) || cond.atom != m;
+    case Condition::Kind::COMPARE:
+      return possibly(evaluate_interval(cond.comparison.lhs, ctx, scratch_), cond.comparison.op,
+                      evaluate_interval(cond.comparison.rhs, ctx, scratch_));
+    case Condition::Kind::AND:
+      return std::all_of(cond.kids.begin(), cond.kids.end(), [&](const Condition& k) { return could_hold(k, m, ctx); });
+    case Condition::Kind::OR:
+      return std::any_of(cond.kids.begin(), cond.kids.end(), [&](const Condition& k) { return could_hold(k, m, ctx); });
+    default: return true;
+  }
+}
+
+// Must it hold there? A comparison surely holds when its negation cannot
+// hold anywhere on the piece.
+bool ProgressBound::must_hold(const Condition& cond, core::AtomId m, const IntervalContext& ctx) {
+  switch (cond.kind) {
+    case Condition::Kind::TRUE: return true;
+    case Condition::Kind::ATOM: return member(cond.atom) && cond.atom == m;
+    case Condition::Kind::NOT_ATOM: return member(cond.atom) && cond.atom != m;
+    case Condition::Kind::COMPARE: {
+      const Interval l = evaluate_interval(cond.comparison.lhs, ctx, scratch_);
+      const Interval r = evaluate_interval(cond.comparison.rhs, ctx, scratch_);
+      switch (cond.comparison.op) {
+        case core::CmpOp::LT: return l.hi < r.lo;
+        case core::CmpOp::LE: return l.hi <= r.lo;
+        case core::CmpOp::GT: return l.lo > r.hi;
+        case core::CmpOp::GE: return l.lo >= r.hi;
+        case core::CmpOp::EQ: return l.lo == l.hi && r.lo == r.hi && l.lo == r.lo;
+        case core::CmpOp::NE: return l.hi < r.lo || r.hi < l.lo;
+      }
+      return false;
+    }
+    case Condition::Kind::AND:
+      return std::all_of(cond.kids.begin(), cond.kids.end(), [&](const Condition& k) { return must_hold(k, m, ctx); });
+    case Condition::Kind::OR:
+      return std::any_of(cond.kids.begin(), cond.kids.end(), [&](const Condition& k) { return must_hold(k, m, ctx); });
+    default: return false;
+  }
+}
+
+// Per piece of the first bounded fluent rho reads and per mode: the least
+// metric rate R and the largest progress rate rho, into kappa, rho,
+// mode_rate and the (least R, largest rho) points of pieces_.
+void ProgressBound::piece_rates(const ProgressFluent& c, const IntervalContext& ctx,
+                                const std::vector<core::AtomId>& members, Slice& out) {
   std::int32_t split = -1;
   for (std::int32_t v : c.split_vars) {
     const Interval& b = box_[static_cast<std::size_t>(v)];
@@ -266,12 +179,6 @@ ProgressBound::Slice ProgressBound::slice(const Candidate& c, std::size_t goal, 
   }
   const Interval whole = split >= 0 ? box_[static_cast<std::size_t>(split)] : Interval{};
   const int pieces = split >= 0 ? kPieces : 1;
-  std::vector<core::AtomId> members;
-  if (modes_) members = *modes_;
-  else members.push_back(core::AtomId());  // one pseudo-mode: nothing known
-  out.kappa = kInf;
-  out.mode_rate.assign(members.size(), kInf);
-  pieces_.clear();
   for (int k = 0; k < pieces; ++k) {
     if (split >= 0) {
       double w = (whole.hi - whole.lo) / pieces;
@@ -281,12 +188,12 @@ ProgressBound::Slice ProgressBound::slice(const Candidate& c, std::size_t goal, 
       const core::AtomId m = members[mi];
       double r_lo = 0.0, rho_hi = 0.0;
       for (const core::Process& p : task_.processes) {
-        bool sure = must(p.precondition, m, must);
-        bool may = sure || could(p.precondition, m, could);
+        bool sure = must_hold(p.precondition, m, ctx);
+        bool may = sure || could_hold(p.precondition, m, ctx);
         if (!may) continue;
-        Interval r = rate_of(p, accumulator_);
+        Interval r = rate_of(p, accumulator_, ctx);
         r_lo += sure ? r.lo : std::min(0.0, r.lo);
-        rho_hi += std::max(0.0, rate_of(p, c.x).hi);
+        rho_hi += std::max(0.0, rate_of(p, c.x, ctx).hi);
       }
       for (const auto& d : task_.durative_actions) {
         for (const auto& r : d.continuous) {
@@ -305,10 +212,13 @@ ProgressBound::Slice ProgressBound::slice(const Candidate& c, std::size_t goal, 
       out.kappa = std::min(out.kappa, ratio);
     }
   }
-  // Lines under the rate: the lower convex hull of (0, least rate of any
-  // mode) and (rho_hi, least R) of every progressing piece lies under R
-  // wherever rho can be (a line of slope >= 0 only needs each piece's
-  // fastest end); take its edges at a few speeds.
+}
+
+// Lines under the rate: the lower convex hull of (0, least rate of any
+// mode) and (rho_hi, least R) of every progressing piece lies under R
+// wherever rho can be (a line of slope >= 0 only needs each piece's
+// fastest end); take its edges at a few speeds.
+void ProgressBound::rate_lines(Slice& out) {
   double floor_rate = *std::min_element(out.mode_rate.begin(), out.mode_rate.end());
   if (!std::isfinite(floor_rate)) floor_rate = 0.0;
   pieces_.emplace_back(floor_rate, 0.0);
@@ -351,20 +261,37 @@ ProgressBound::Slice ProgressBound::slice(const Candidate& c, std::size_t goal, 
     out.alpha[j] = std::min(alpha, floor_rate);
     out.gamma[j] = gamma;
   }
+}
+
+ProgressBound::Slice ProgressBound::slice(const ProgressFluent& c, std::size_t goal, double t0, double t1) {
+  Slice out;
+  out.t0 = t0;
+  out.t1 = t1;
+  slice_box(goal, t0, t1);
+  IntervalContext ctx{box_, Interval::everything(), Interval::everything(), &task_.externals};
+  std::vector<core::AtomId> members;
+  if (modes_) members = *modes_;
+  else members.push_back(core::AtomId());  // one pseudo-mode: nothing known
+  out.kappa = kInf;
+  out.mode_rate.assign(members.size(), kInf);
+  pieces_.clear();
+  piece_rates(c, ctx, members, out);
+  rate_lines(out);
   return out;
 }
 
 // Slices of absolute time from 0 to the achievers' deadline (or the
 // horizon), each with its bounds, then made non-decreasing by suffix minima.
-const ProgressBound::Profile& ProgressBound::profile(const Candidate& c, std::size_t goal) {
-  std::optional<Profile>& cached =
-      profiles_[static_cast<std::size_t>(&c - candidates_.data()) * goal_atoms_.size() + goal];
+const ProgressBound::Profile& ProgressBound::profile(std::size_t ci, std::size_t goal) {
+  const ProgressFluent& c = fluents()[ci];
+  std::optional<Profile>& cached = profiles_[ci * progress_.goal_atoms.size() + goal];
   if (cached) return *cached;
   double deadline = horizon_;
   for (std::size_t y = 0; y < clock_rate_.size(); ++y) {
     double r = clock_rate_[y];
-    if (std::isnan(r) || r <= 0 || !std::isfinite(clock_bound_[goal][y])) continue;
-    deadline = std::min(deadline, (clock_bound_[goal][y] - clock_origin_[y]) / r);
+    const double bound = progress_.clock_bound[goal][y];
+    if (std::isnan(r) || r <= 0 || !std::isfinite(bound)) continue;
+    deadline = std::min(deadline, (bound - clock_origin_[y]) / r);
   }
   Profile p;
   if (deadline > 0) {
@@ -444,6 +371,35 @@ double ProgressBound::cheapest(const Profile& p, double now, double progress, do
   return std::isfinite(total) ? std::max(0.0, total) : kInf;
 }
 
+// The cheapest achiever of goal atom g for progress fluent ci: the progress
+// it still needs (the largest gap over its needs) and the dwell its landmark
+// demands, costed by the LP and the ordered bound.
+double ProgressBound::goal_atom_bound(std::size_t ci, std::size_t g, const core::State& s) {
+  const ProgressFluent& c = fluents()[ci];
+  const double x = s.values[c.x.index()];
+  const std::size_t count = progress_.achievers[g].size();
+  gap_.assign(count, 0.0);
+  theta_.assign(count, -kInf);
+  for (const ProgressFluent::Need& need : c.needs) {
+    if (need.goal_atom != g) continue;
+    const std::size_t k = need.achiever;
+    gap_[k] = std::max(gap_[k], need.from_below ? need.threshold - x : x - need.threshold);
+    if (need.from_below) theta_[k] = std::max(theta_[k], need.threshold);
+  }
+  const Profile& prof = profile(ci, g);
+  double least = kInf;
+  for (std::size_t k = 0; k < count; ++k) {
+    double dwell = 0.0;
+    if (const auto& lm = c.landmark[g][k]; lm && std::isfinite(theta_[k])) dwell = lm->dwell_needed(s, c.x, theta_[k]);
+    const double progress = std::max(0.0, gap_[k]);
+    if (progress <= 0.0 && dwell <= 0.0) return 0.0;
+    double here = cheapest(prof, s.time, progress, dwell, achievers_[ci][g][k].dwell_mode);
+    if (std::isfinite(here)) here = std::max(here, in_order(ci, g, k, prof, s, progress, theta_[k]));
+    least = std::min(least, here);
+  }
+  return least;
+}
+
 double ProgressBound::estimate(const core::State& s) {
   if (!have_origin_) {
     clock_origin_.assign(clock_rate_.size(), 0.0);
@@ -453,42 +409,10 @@ double ProgressBound::estimate(const core::State& s) {
     have_origin_ = true;
   }
   double bound = 0.0;
-  for (std::size_t ci = 0; ci < candidates_.size(); ++ci) {
-    const Candidate& c = candidates_[ci];
-    const double x = s.values[c.x.index()];
-    for (std::size_t g = 0; g < goal_atoms_.size(); ++g) {
-      if (s.atoms[goal_atoms_[g].index()]) continue;
-      // Per achiever: the progress it still needs (the largest gap over its
-      // needs) and the dwell its landmark demands; the goal atom costs at
-      // least the cheapest achiever.
-      std::vector<double>& gap = gap_;
-      std::vector<double>& theta = theta_;
-      gap.assign(achievers_[g].size(), 0.0);
-      theta.assign(achievers_[g].size(), -kInf);
-      for (std::size_t i = 0; i < c.needs.size(); ++i) {
-        const Need& need = c.needs[i];
-        if (need.goal_atom != g) continue;
-        const std::size_t k = c.achiever_of[i];
-        gap[k] = std::max(gap[k], need.from_below ? need.threshold - x : x - need.threshold);
-        if (need.from_below) theta[k] = std::max(theta[k], need.threshold);
-      }
-      const Profile& prof = profile(c, g);
-      double least = kInf;
-      for (std::size_t k = 0; k < achievers_[g].size(); ++k) {
-        double dwell = 0.0;
-        const std::size_t mode_index = dwell_mode_index_[ci][g][k];
-        if (const auto& lm = dwell_[ci][g][k]; lm && std::isfinite(theta[k])) {
-          dwell = lm->dwell_needed(s, c.x, theta[k]);
-        }
-        double progress = std::max(0.0, gap[k]);
-        if (progress <= 0.0 && dwell <= 0.0) {
-          least = 0.0;
-          break;
-        }
-        double here = cheapest(prof, s.time, progress, dwell, mode_index);
-        if (std::isfinite(here)) here = std::max(here, in_order(ci, g, k, prof, s, progress, theta[k]));
-        least = std::min(least, here);
-      }
+  for (std::size_t ci = 0; ci < fluents().size(); ++ci) {
+    for (std::size_t g = 0; g < progress_.goal_atoms.size(); ++g) {
+      if (s.atoms[progress_.goal_atoms[g].index()]) continue;
+      const double least = goal_atom_bound(ci, g, s);
       if (least == kInf) return kInf;
       bound = std::max(bound, least);
     }

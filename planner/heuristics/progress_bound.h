@@ -41,40 +41,25 @@
 
 #include "core/task/state.h"
 #include "core/task/task.h"
-#include "planner/analysis/dwell_landmark.h"
 #include "planner/analysis/interval.h"
+#include "planner/analysis/task_facts.h"
 #include "planner/heuristics/kinematic_bound.h"
 #include "planner/heuristics/stretch_schedule.h"
-#include "planner/analysis/mutex_groups.h"
 
 namespace pddl::planner {
 
 class ProgressBound {
  public:
   static constexpr std::size_t kLines = kRateLines;
-  ProgressBound(const core::Task& task, core::NumVarId accumulator, const AtomGroup* modes,
-                const std::vector<Interval>& constraint_box, const std::vector<double>& clock_rate,
-                double horizon, double dt = 1.0);
+  // `facts.progress` must be set (an accumulator metric). dt: the search's
+  // step, which the kinematic bound's command lattice needs.
+  ProgressBound(const core::Task& task, const TaskFacts& facts, double dt = 1.0);
 
   // 0 when nothing is known.
   double estimate(const core::State& s);
-  bool active() const { return !candidates_.empty(); }
+  bool active() const { return !fluents().empty(); }
 
  private:
-  // x must reach `threshold` from below (or above, when !from_below) for an
-  // achiever of an unmet goal atom to apply.
-  struct Need {
-    std::size_t goal_atom;  // index into goal_atoms_
-    bool from_below;
-    double threshold;
-  };
-  struct Candidate {
-    core::NumVarId x;
-    std::vector<Need> needs;               // one list per achiever, flattened
-    std::vector<std::size_t> achiever_of;  // achiever index per need
-    std::vector<std::int32_t> split_vars;  // fluents rho reads
-  };
-
   // Bounds on one time slice [t0, t1] of absolute time.
   struct Slice {
     double t0 = 0, t1 = 0;
@@ -85,44 +70,51 @@ class ProgressBound {
     // progresses, and R >= alpha[j] in every mode (stretch_schedule.h).
     std::array<double, kLines> alpha{}, gamma{};
   };
-  struct Profile {  // per (candidate, goal atom): slices up to the deadline
+  struct Profile {  // per (progress fluent, goal atom): slices up to the deadline
     std::vector<Slice> slices;
     double rho_max = 0;
     double width = 0;  // of every slice but the last
   };
+  // Per (progress fluent, goal atom, achiever): what the kinematic chain and
+  // the dwell landmark give, built at construction or on first use.
+  struct Achiever {
+    std::optional<KinematicBound> kinematic;
+    double kinematic_progress = 0.0;  // the progress its tables were sized for
+    std::optional<StretchSchedule> schedule;
+    std::size_t dwell_mode = 0;       // the landmark's dwell mode, as an index into the group
+  };
 
-  Slice slice(const Candidate& c, std::size_t goal, double t0, double t1);
-  const Profile& profile(const Candidate& c, std::size_t goal);
+  const std::vector<ProgressFluent>& fluents() const { return progress_.fluents; }
+  Slice slice(const ProgressFluent& c, std::size_t goal, double t0, double t1);
+  void slice_box(std::size_t goal, double t0, double t1);
+  void piece_rates(const ProgressFluent& c, const IntervalContext& ctx, const std::vector<core::AtomId>& members,
+                   Slice& out);
+  void rate_lines(Slice& out);
+  Interval rate_of(const core::Process& p, core::NumVarId var, const IntervalContext& ctx);
+  bool could_hold(const core::Condition& cond, core::AtomId m, const IntervalContext& ctx);
+  bool must_hold(const core::Condition& cond, core::AtomId m, const IntervalContext& ctx);
+  bool member(core::AtomId a) const;
+  const Profile& profile(std::size_t ci, std::size_t goal);
   // The bound that keeps the order of stretches and dwells
   // (stretch_schedule.h); 0 when no kinematic chain and landmark apply.
   double in_order(std::size_t ci, std::size_t g, std::size_t k, const Profile& prof, const core::State& s,
                   double progress, double theta);
   double cheapest(const Profile& p, double now, double progress, double dwell, std::size_t dwell_mode);
+  double goal_atom_bound(std::size_t ci, std::size_t g, const core::State& s);
 
   const core::Task& task_;
+  const ProgressFacts& progress_;
   core::NumVarId accumulator_;
   const AtomGroup* modes_;
-  std::vector<Interval> constraint_box_;
+  std::vector<Interval> constraint_box_;  // the task's, with proven speed caps
   std::vector<double> clock_rate_;
   double horizon_;
-  // Per goal atom, per clock-like fluent: the largest value any achiever allows.
-  std::vector<std::vector<double>> clock_bound_;
-  std::vector<core::AtomId> goal_atoms_;
-  std::vector<std::vector<std::size_t>> achievers_;  // per goal atom: action indices
-  std::vector<Candidate> candidates_;
-  // [candidate][goal atom][achiever]: the dwell landmark, if any.
-  std::vector<std::vector<std::vector<std::optional<DwellLandmark>>>> dwell_;
-  // [candidate][goal atom][achiever]: the kinematic bound, if any.
-  std::vector<std::vector<std::vector<std::optional<KinematicBound>>>> kinematic_;
-  std::vector<std::vector<std::vector<double>>> kinematic_progress_;  // the progress it was sized for
-  std::vector<std::vector<std::vector<std::optional<StretchSchedule>>>> schedules_;  // built on first use
-  // [candidate][goal atom][achiever]: the landmark's dwell mode as an index
-  // into the mode group.
-  std::vector<std::vector<std::vector<std::size_t>>> dwell_mode_index_;
+  // [progress fluent][goal atom][achiever]
+  std::vector<std::vector<std::vector<Achiever>>> achievers_;
   // Clock-like fluents are origin + rate * time in every state.
   std::vector<double> clock_origin_;
   bool have_origin_ = false;
-  std::vector<std::optional<Profile>> profiles_;  // [candidate * goal atoms + goal atom], built on first use
+  std::vector<std::optional<Profile>> profiles_;  // [fluent * goal atoms + goal atom], built on first use
   std::vector<Interval> box_;
   IntervalScratch scratch_;
   std::vector<std::pair<double, double>> lp_;  // scratch: (cost difference, seconds)

@@ -1,8 +1,6 @@
 #include "planner/heuristics/time_relaxation.h"
 
 #include "planner/analysis/effect_blocks.h"
-#include "planner/analysis/task_bounds.h"
-#include "planner/analysis/variable_roles.h"
 
 #include <algorithm>
 #include <cmath>
@@ -19,118 +17,77 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr int kMaxClosureRounds = 16;
 constexpr int kMaxEnclosureRounds = 4;
 
-}  // namespace
-
-TimeRelaxationHeuristic::TimeRelaxationHeuristic(const core::Task& task,
-                                                 const HeuristicOptions& options, bool layers)
-    : task_(task), options_(options), layers_(layers) {
-  std::size_t n = task.numvar_names.size();
-  if (!task.metric) {
-    metric_kind_ = MetricKind::TIME;  // the search minimises total time then
-  } else if (task.metric->minimize) {
-    const auto& code = task.metric->expr.code;
-    if (code.size() == 1 && code[0].op == Op::TIME) {
-      metric_kind_ = MetricKind::TIME;
-    } else if (auto x = single_fluent(task.metric->expr)) {
-      metric_kind_ = MetricKind::ACCUMULATOR;
-      accumulator_ = *x;
+// Fluents whose box can matter: read by a condition, or by the change of
+// one that is. Others (the rover's charge and cost) are not tracked in the
+// boxes at all, which saves evaluating their (costly) rates every layer.
+std::vector<bool> needed_fluents(const core::Task& task) {
+  std::vector<bool> needed(task.numvar_names.size(), false);
+  auto read = [&](const core::NumExpr& e) {
+    for (const core::Instr& in : e.code) {
+      if (in.op == Op::VAR) needed[static_cast<std::size_t>(in.index)] = true;
     }
+  };
+  auto cond = [&](const Condition& c, auto&& self) -> void {
+    if (c.kind == Condition::Kind::COMPARE) {
+      read(c.comparison.lhs);
+      read(c.comparison.rhs);
+    }
+    for (const Condition& k : c.kids) self(k, self);
+  };
+  auto sets = [&](const std::vector<core::EffectSet>& v) {
+    for (const auto& es : v) cond(es.condition, cond);
+  };
+  for (const auto& a : task.actions) { cond(a.precondition, cond); sets(a.effects); }
+  for (const auto& e : task.events) { cond(e.precondition, cond); sets(e.effects); }
+  for (const auto& p : task.processes) cond(p.precondition, cond);
+  for (const auto& d : task.durative_actions) {
+    cond(d.at_start, cond); cond(d.over_all, cond); cond(d.at_end, cond);
+    sets(d.start_effects); sets(d.end_effects);
+    for (const auto& c : d.duration) read(c.bound);
   }
-
-  constraint_box_ = constraint_box(task);
-
-  for (std::size_t p = 0; p < task.processes.size(); ++p)
-    surely_active_.push_back(task.processes[p].precondition.kind == Condition::Kind::TRUE);
-  clock_rate_ = clock_rates(task);
-
-  // Fluents whose box can matter: read by a condition, or by the change of
-  // one that is. Others (the rover's charge and cost) are not tracked in the
-  // boxes at all, which saves evaluating their (costly) rates every layer.
-  needed_.assign(n, false);
-  {
-    auto read = [&](const core::NumExpr& e) {
-      for (const core::Instr& in : e.code) {
-        if (in.op == Op::VAR) needed_[static_cast<std::size_t>(in.index)] = true;
-      }
+  for (const auto& ax : task.axioms) cond(ax.body, cond);
+  cond(task.goal, cond);
+  // Whatever changes a needed fluent is needed too.
+  for (bool grew = true; grew;) {
+    std::vector<bool> before = needed;
+    auto feed = [&](core::NumVarId target, const core::NumExpr& e) {
+      if (needed[target.index()]) read(e);
     };
-    auto cond = [&](const Condition& c, auto&& self) -> void {
-      if (c.kind == Condition::Kind::COMPARE) {
-        read(c.comparison.lhs);
-        read(c.comparison.rhs);
-      }
-      for (const Condition& k : c.kids) self(k, self);
+    auto feed_sets = [&](const std::vector<core::EffectSet>& v) {
+      for (const auto& es : v)
+        for (const auto& ne : es.numeric) feed(ne.var, ne.value);
     };
-    auto sets = [&](const std::vector<core::EffectSet>& v) {
-      for (const auto& es : v) cond(es.condition, cond);
-    };
-    for (const auto& a : task.actions) { cond(a.precondition, cond); sets(a.effects); }
-    for (const auto& e : task.events) { cond(e.precondition, cond); sets(e.effects); }
-    for (const auto& p : task.processes) cond(p.precondition, cond);
+    for (const auto& a : task.actions) feed_sets(a.effects);
+    for (const auto& e : task.events) feed_sets(e.effects);
+    for (const auto& p : task.processes)
+      for (const auto& r : p.rates) feed(r.var, r.rate);
     for (const auto& d : task.durative_actions) {
-      cond(d.at_start, cond); cond(d.over_all, cond); cond(d.at_end, cond);
-      sets(d.start_effects); sets(d.end_effects);
-      for (const auto& c : d.duration) read(c.bound);
+      feed_sets(d.start_effects);
+      feed_sets(d.end_effects);
+      for (const auto& r : d.continuous) feed(r.var, r.rate);
     }
-    for (const auto& ax : task.axioms) cond(ax.body, cond);
-    cond(task.goal, cond);
-    // Whatever changes a needed fluent is needed too.
-    for (bool grew = true; grew;) {
-      grew = false;
-      std::vector<bool> before = needed_;
-      auto feed = [&](core::NumVarId target, const core::NumExpr& e) {
-        if (needed_[target.index()]) read(e);
-      };
-      auto feed_sets = [&](const std::vector<core::EffectSet>& v) {
-        for (const auto& es : v)
-          for (const auto& ne : es.numeric) feed(ne.var, ne.value);
-      };
-      for (const auto& a : task.actions) feed_sets(a.effects);
-      for (const auto& e : task.events) feed_sets(e.effects);
-      for (const auto& p : task.processes)
-        for (const auto& r : p.rates) feed(r.var, r.rate);
-      for (const auto& d : task.durative_actions) {
-        feed_sets(d.start_effects);
-        feed_sets(d.end_effects);
-        for (const auto& r : d.continuous) feed(r.var, r.rate);
-      }
-      for (const auto& te : task.timed_effects)
-        for (const auto& ne : te.effect.numeric) feed(ne.var, ne.value);
-      grew = needed_ != before;
-    }
+    for (const auto& te : task.timed_effects)
+      for (const auto& ne : te.effect.numeric) feed(ne.var, ne.value);
+    grew = needed != before;
   }
-
-  // The mode group: one whose members decide which accumulator processes run.
-  groups_ = find_exactly_one_groups(task);
-  if (metric_kind_ == MetricKind::ACCUMULATOR) {
-    for (std::size_t g = 0; g < groups_.size() && mode_group_ < 0; ++g) {
-      bool covers = true;
-      for (const auto& proc : task.processes) {
-        bool writes = std::any_of(proc.rates.begin(), proc.rates.end(),
-                                  [&](const auto& r) { return r.var == accumulator_; });
-        if (!writes || proc.precondition.kind == Condition::Kind::TRUE) continue;
-        bool some = std::any_of(groups_[g].begin(), groups_[g].end(), [&](core::AtomId m) {
-          return implied_by(proc.precondition, m);
-        });
-        covers = covers && some;
-      }
-      if (covers) mode_group_ = static_cast<int>(g);
-    }
-    const AtomGroup* modes = mode_group_ >= 0 ? &groups_[static_cast<std::size_t>(mode_group_)] : nullptr;
-    progress_.emplace(task, accumulator_, modes, constraint_box_, clock_rate_, options.horizon, options.dt);
-  }
+  return needed;
 }
 
-bool TimeRelaxationHeuristic::implied_by(const Condition& c, core::AtomId atom) const {
-  switch (c.kind) {
-    case Condition::Kind::TRUE: return true;
-    case Condition::Kind::ATOM: return c.atom == atom;
-    case Condition::Kind::AND:
-      return std::all_of(c.kids.begin(), c.kids.end(),
-                         [&](const Condition& k) { return implied_by(k, atom); });
-    case Condition::Kind::OR:
-      return std::any_of(c.kids.begin(), c.kids.end(),
-                         [&](const Condition& k) { return implied_by(k, atom); });
-    default: return false;
+}  // namespace
+
+TimeRelaxationHeuristic::TimeRelaxationHeuristic(const core::Task& task, const TaskFacts& facts,
+                                                 const HeuristicOptions& options, bool layers)
+    : task_(task), options_(options), layers_(layers), facts_(facts) {
+  metric_kind_ = facts.metric_kind;
+  accumulator_ = facts.accumulator;
+  constraint_box_ = facts.bounds.box;
+  clock_rate_ = facts.bounds.clock_rate;
+  for (std::size_t p = 0; p < task.processes.size(); ++p)
+    surely_active_.push_back(task.processes[p].precondition.kind == Condition::Kind::TRUE);
+  needed_ = needed_fluents(task);
+  if (facts.progress) {
+    mode_group_ = facts.progress->mode_group;
+    progress_.emplace(task, facts, options.dt);
   }
 }
 
@@ -304,7 +261,7 @@ double TimeRelaxationHeuristic::metric_rate_lower_bound() {
     return sum;
   }
   // Exactly one member of the mode group holds: the least over the members.
-  const AtomGroup& group = groups_[static_cast<std::size_t>(mode_group_)];
+  const AtomGroup& group = facts_.groups[static_cast<std::size_t>(mode_group_)];
   std::vector<bool> saved_true = can_true_, saved_false = can_false_;
   double best = kInf;
   for (core::AtomId m : group) {

@@ -35,7 +35,7 @@
 #include "core/task/task.h"
 #include "planner/heuristics/heuristic.h"
 #include "planner/analysis/interval.h"
-#include "planner/analysis/mutex_groups.h"
+#include "planner/analysis/task_facts.h"
 #include "planner/heuristics/progress_bound.h"
 
 namespace pddl::planner {
@@ -43,7 +43,7 @@ namespace pddl::planner {
 class TimeRelaxationHeuristic final : public Heuristic {
  public:
   // `layers` false: only the progress bound (cheaper; "progress").
-  TimeRelaxationHeuristic(const core::Task& task, const HeuristicOptions& options,
+  TimeRelaxationHeuristic(const core::Task& task, const TaskFacts& facts, const HeuristicOptions& options,
                           bool layers = true);
   double estimate(const core::State& s) override;
   bool admissible() const override { return true; }
@@ -51,10 +51,7 @@ class TimeRelaxationHeuristic final : public Heuristic {
   bool has_progress_bound() const { return progress_ && progress_->active(); }
 
  private:
-  enum class MetricKind { NONE, TIME, ACCUMULATOR };
-
   bool possible(const core::Condition& c);
-  bool implied_by(const core::Condition& c, core::AtomId atom) const;
   void apply(const core::EffectSet& es, bool& changed);
   void closure(double time);
   void set_clocks(double time, double width);
@@ -64,10 +61,10 @@ class TimeRelaxationHeuristic final : public Heuristic {
   const core::Task& task_;
   HeuristicOptions options_;
   bool layers_ = true;
-  MetricKind metric_kind_ = MetricKind::NONE;
+  const TaskFacts& facts_;
+  MetricKind metric_kind_ = MetricKind::OTHER;
   core::NumVarId accumulator_;
-  int mode_group_ = -1;  // index into groups_ covering the accumulator's processes
-  std::vector<AtomGroup> groups_;
+  int mode_group_ = -1;  // index into facts_.groups covering the accumulator's processes
   std::vector<Interval> constraint_box_;  // by NumVarId
   std::vector<double> clock_rate_;        // by NumVarId; NaN = not clock-like
   std::vector<bool> surely_active_;       // by ProcessId: no precondition

@@ -1,6 +1,5 @@
 #include "planner/output/plan_report.h"
 
-#include "planner/analysis/task_bounds.h"
 
 #include <algorithm>
 #include <cmath>
@@ -49,7 +48,8 @@ class Collector final : public core::TraceSink {
 }  // namespace
 
 PlanReport make_plan_report(const core::Task& task, const std::vector<core::ResolvedStep>& plan,
-                            const core::SimOptions& options, double same_instant, double step) {
+                            const core::SimOptions& options, double same_instant, double step,
+                            const std::vector<double>& clocks) {
   core::SimOptions o = options;
   o.trace_step = step / 2;
   Collector collector(task);
@@ -80,7 +80,6 @@ PlanReport make_plan_report(const core::Task& task, const std::vector<core::Reso
     }
   }
   std::vector<std::size_t> shown;
-  const std::vector<double> clocks = clock_rates(task);
   for (std::size_t x = 0; x < task.numvar_names.size(); ++x) {
     double a = task.initial_values[x], b = r.final_state.values.empty() ? a : r.final_state.values[x];
     if (a != b) report.changes.push_back({task.numvar_names[x], a, b});

@@ -36,8 +36,10 @@ struct PlanReport {
 };
 
 // Replays `plan` (VAL reading) and collects the report, one row per `step` s.
+// clock_rate (analysis/task_bounds.h): the clock-like fluents get no column.
 PlanReport make_plan_report(const core::Task& task, const std::vector<core::ResolvedStep>& plan,
-                            const core::SimOptions& options, double same_instant, double step);
+                            const core::SimOptions& options, double same_instant, double step,
+                            const std::vector<double>& clock_rate);
 
 void print_plan_report(std::ostream& out, const PlanReport& report);
 

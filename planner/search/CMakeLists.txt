@@ -3,6 +3,9 @@
 add_library(pddl_planner_search
   successors.cc
   state_registry.cc
+  search_space.cc
+  search_engine.cc
+  best_first.cc
   search.cc
 )
 target_include_directories(pddl_planner_search PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${XXHASH_INCLUDE_DIR})

@@ -1,11 +1,6 @@
-// Cost-optimal (A*) and satisficing (greedy best-first) search over the
-// discretised PDDL+ model of successors.h.
-//
-// The path cost is the change of the problem's metric (negated for
-// maximize). Every transition's increment is checked: A* is optimal only
-// when they are all non-negative. When one is negative the search notes it,
-// keeps going past the first goal as a branch and bound over the whole
-// space within the horizon, and returns the best plan it saw.
+// The planner's searches over the discretised PDDL+ model of successors.h:
+// their options, their result (status, plan, statistics), and search(),
+// which runs the one the options ask for (search_engine.h, best_first.h).
 #pragma once
 
 #include <cstdint>
@@ -16,9 +11,8 @@
 
 #include "core/sim/simulator.h"
 #include "core/task/task.h"
+#include "planner/analysis/task_facts.h"
 #include "planner/heuristics/heuristic.h"
-#include "planner/search/successors.h"
-#include "planner/analysis/variable_roles.h"
 
 namespace pddl::planner {
 
@@ -29,7 +23,6 @@ struct SearchOptions {
   double dt = 1.0;
   double horizon = 3600.0;
   double precision = 0.0;       // 0 = exact duplicate detection
-  bool dominance = true;        // use VarRole dominance (variable_roles.h)
   double time_limit = std::numeric_limits<double>::infinity();  // seconds of search
   std::size_t memory_limit_mb = 0;  // 0 = none
   double progress_interval = 5.0;   // seconds between progress lines
@@ -91,10 +84,11 @@ struct SearchResult {
   bool negative_increments = false;
   std::string initial_violation;  // INITIAL_STATE_INVALID: why
   SearchStatistics stats;
-  VariableRoles roles;
 };
 
-SearchResult search(const core::Task& task, core::Simulator& sim, Heuristic& heuristic,
+// `facts` (analysis/task_facts.h) decide dominance and time shift; the
+// heuristic must have been made from the same facts.
+SearchResult search(const core::Task& task, core::Simulator& sim, const TaskFacts& facts, Heuristic& heuristic,
                     const SearchOptions& options);
 
 }  // namespace pddl::planner

@@ -118,13 +118,13 @@ inline SearchResult astar(const core::Task& task, const std::string& heuristic, 
                           double horizon, bool dominance = true, bool hash_compaction = false) {
   core::Simulator sim(task);
   HeuristicOptions ho{dt, horizon, true};
-  auto h = make_heuristic(heuristic, task, ho);
+  const TaskFacts facts = analyse_task(task, {horizon, dominance});
+  auto h = make_heuristic(heuristic, task, facts, ho);
   SearchOptions so;
   so.dt = dt;
   so.horizon = horizon;
-  so.dominance = dominance;
   so.hash_compaction = hash_compaction;
-  return search(task, sim, *h, so);
+  return search(task, sim, facts, *h, so);
 }
 
 }  // namespace pddl::planner::testing

@@ -101,7 +101,7 @@ TEST(SafeLevels, TheShuttleBatteryMattersOnlyEarly) {
   VariableRoles roles = analyse_variables(task, true);
   const std::size_t battery = var(task, "battery").index();
   ASSERT_EQ(roles.role[battery], VarRole::HIGHER_BETTER);
-  SafeLevels safe(task, roles, 100.0);
+  SafeLevels safe(task, roles, find_task_bounds(task, 100.0));
   EXPECT_DOUBLE_EQ(safe.deadline(), 14.0);  // finish needs clock <= 14
   // It falls at most 2 per second: 20 could run out before t = 14 from t = 0,
   // not from t = 5.
@@ -116,7 +116,7 @@ TEST(SafeLevels, TheRoverChargeIsSafeUnlessTheBatteryIsSmall) {
     VariableRoles roles = analyse_variables(task, true);
     const std::size_t charge = var(task, "charge").index();
     ASSERT_EQ(roles.role[charge], VarRole::HIGHER_BETTER);
-    SafeLevels safe(task, roles, 3600.0);
+    SafeLevels safe(task, roles, find_task_bounds(task, 3600.0));
     EXPECT_DOUBLE_EQ(safe.deadline(), 60.0);
     core::State s0 = initial(task);
     EXPECT_EQ(safe.safe(charge, s0.values[charge], 0.0), expected) << problem;
@@ -125,7 +125,7 @@ TEST(SafeLevels, TheRoverChargeIsSafeUnlessTheBatteryIsSmall) {
 
 TEST(TimeShift, OnForTheRoverWithClockAndNextTick) {
   core::Task task = load_rover("rover-problem.pddl");
-  TimeShift shift = find_time_shift(task, analyse_variables(task, true), 3600.0);
+  TimeShift shift = find_time_shift(task, analyse_variables(task, true), find_task_bounds(task, 3600.0));
   ASSERT_TRUE(shift.enabled) << shift.why_not;
   for (std::size_t x = 0; x < task.numvar_names.size(); ++x) {
     const std::string& name = task.numvar_names[x];
@@ -135,7 +135,7 @@ TEST(TimeShift, OnForTheRoverWithClockAndNextTick) {
 
 TEST(TimeShift, OnForTheShuttle) {
   core::Task task = ground_or_fail(shuttle("5"), kShuttleProblem);
-  TimeShift shift = find_time_shift(task, analyse_variables(task, true), 100.0);
+  TimeShift shift = find_time_shift(task, analyse_variables(task, true), find_task_bounds(task, 100.0));
   EXPECT_TRUE(shift.enabled) << shift.why_not;
 }
 
@@ -157,15 +157,17 @@ TEST(TimeShift, OffWhenWhenMatters) {
     ASSERT_NE(d.find(c.from), std::string::npos) << c.what;
     d.replace(d.find(c.from), std::string(c.from).size(), c.to);
     core::Task task = ground_or_fail(d, kShuttleProblem);
-    TimeShift shift = find_time_shift(task, analyse_variables(task, true), 100.0);
+    TimeShift shift = find_time_shift(task, analyse_variables(task, true), find_task_bounds(task, 100.0));
     EXPECT_FALSE(shift.enabled) << c.what;
     EXPECT_FALSE(shift.why_not.empty()) << c.what;
   }
 }
 
 TEST(MetricIncrements, ProvenNonNegativeForTheRoverAndTheShuttle) {
-  EXPECT_TRUE(metric_increments_nonnegative(load_rover("rover-problem.pddl"), 3600.0));
-  EXPECT_TRUE(metric_increments_nonnegative(ground_or_fail(shuttle("5"), kShuttleProblem), 100.0));
+  const core::Task rover = load_rover("rover-problem.pddl");
+  EXPECT_TRUE(metric_increments_nonnegative(rover, find_task_bounds(rover, 3600.0)));
+  const core::Task shuttle_task = ground_or_fail(shuttle("5"), kShuttleProblem);
+  EXPECT_TRUE(metric_increments_nonnegative(shuttle_task, find_task_bounds(shuttle_task, 100.0)));
 }
 
 TEST(MetricIncrements, NotProvenWhenAnEffectOrARateCanLowerTheMetric) {
@@ -173,7 +175,8 @@ TEST(MetricIncrements, NotProvenWhenAnEffectOrARateCanLowerTheMetric) {
                           std::pair{"(/ 3 (- 20 (clock)))", "(- 3 (clock))"}}) {
     std::string d = shuttle("5");
     d.replace(d.find(from), std::string(from).size(), to);
-    EXPECT_FALSE(metric_increments_nonnegative(ground_or_fail(d, kShuttleProblem), 100.0)) << to;
+    const core::Task task = ground_or_fail(d, kShuttleProblem);
+    EXPECT_FALSE(metric_increments_nonnegative(task, find_task_bounds(task, 100.0))) << to;
   }
 }
 

@@ -25,8 +25,9 @@ Checked check_along_the_plan(const std::string& problem) {
   core::Simulator sim(task);
   SearchOptions so;
   so.horizon = 3600;
-  auto h = make_heuristic("progress", task, HeuristicOptions{1.0, so.horizon, true});
-  SearchResult r = search(task, sim, *h, so);
+  const TaskFacts facts = analyse_task(task, {so.horizon, true});
+  auto h = make_heuristic("progress", task, facts, HeuristicOptions{1.0, so.horizon, true});
+  SearchResult r = search(task, sim, facts, *h, so);
   EXPECT_EQ(r.status, SearchStatus::SOLVED);
   Checked out;
   out.cost = r.cost;

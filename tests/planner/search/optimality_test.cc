@@ -169,7 +169,8 @@ TEST_P(Optimality, AdmissibleHeuristicsNeverOverestimate) {
   core::Task task = ground_or_fail(c.domain, c.problem);
   HeuristicOptions ho{1.0, c.horizon, true};
   for (const char* name : {"trr", "progress"}) {
-    auto h = make_heuristic(name, task, ho);
+    const TaskFacts facts = analyse_task(task, {ho.horizon, true});
+    auto h = make_heuristic(name, task, facts, ho);
     Enumerator reference(task, 1.0, c.horizon, 3);
     int checked = 0;
     reference.solve([&](const core::State& s, double cost_to_go) {
@@ -209,7 +210,8 @@ TEST(TimeRelaxation, IsInformativeOnTotalTime) {
   // that must pass, where blind search sees nothing.
   core::Task task = ground_or_fail(kTankDomain, kTankProblem);
   HeuristicOptions ho{1.0, 12.0, true};
-  auto h = make_heuristic("trr", task, ho);
+  const TaskFacts facts = analyse_task(task, {ho.horizon, true});
+  auto h = make_heuristic("trr", task, facts, ho);
   core::Simulator sim(task);
   core::State s0 = sim.initial_state();
   ASSERT_TRUE(sim.start(s0).ok());
@@ -222,7 +224,8 @@ TEST(ProgressBound, IsTightWhenCruisingIsOptimal) {
   // at least 12, which is exactly the optimum (crawl all the way).
   core::Task task = ground_or_fail(kGearsDomain, kGearsProblem);
   HeuristicOptions ho{1.0, 12.0, true};
-  auto h = make_heuristic("trr", task, ho);
+  const TaskFacts facts = analyse_task(task, {ho.horizon, true});
+  auto h = make_heuristic("trr", task, facts, ho);
   core::Simulator sim(task);
   core::State s0 = sim.initial_state();
   ASSERT_TRUE(sim.start(s0).ok());

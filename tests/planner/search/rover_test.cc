@@ -31,8 +31,9 @@ SearchResult solve(const core::Task& task, const std::string& heuristic) {
   core::Simulator sim(task);
   SearchOptions so;
   so.horizon = 60;
-  auto h = make_heuristic(heuristic, task, HeuristicOptions{1.0, 60.0, true});
-  return search(task, sim, *h, so);
+  const TaskFacts facts = analyse_task(task, {so.horizon, true});
+  auto h = make_heuristic(heuristic, task, facts, HeuristicOptions{1.0, 60.0, true});
+  return search(task, sim, facts, *h, so);
 }
 
 std::string plan_text(const core::Task& task, const SearchResult& r) {
@@ -96,7 +97,8 @@ TEST(RoverShortTrip, TheReportHasARowPerSecondWithTheMovingFluents) {
   ASSERT_EQ(r.status, SearchStatus::SOLVED);
   core::SimOptions vo;
   vo.ordering = core::Ordering::VAL;
-  PlanReport report = make_plan_report(task, to_resolved(schedule_for_val(task, r.plan, 0.001)), vo, 0.001, 1.0);
+  PlanReport report = make_plan_report(task, to_resolved(schedule_for_val(task, r.plan, 0.001)), vo, 0.001, 1.0,
+                                       clock_rates(task));
   for (const char* col : {"d", "v", "a", "charge", "cost"}) {
     EXPECT_NE(std::find(report.columns.begin(), report.columns.end(), col), report.columns.end()) << col;
   }

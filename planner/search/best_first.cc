@@ -1,0 +1,106 @@
+#include "planner/search/best_first.h"
+
+#include <cmath>
+
+namespace pddl::planner {
+
+void BestFirstSearch::initialize() {
+  core::State s0 = sim_.initial_state();
+  const core::Outcome o = sim_.start(s0);
+  if (!o.ok()) {
+    result_.status = SearchStatus::INITIAL_STATE_INVALID;
+    result_.initial_violation = core::describe(task_, o);
+    return;
+  }
+  metric0_ = path_metric(s0);
+  consider(-1, Label{}, s0, false);
+}
+
+void BestFirstSearch::consider(std::int32_t parent, const Label& label, const core::State& s, bool ends_now) {
+  ++stats_.generated;
+  const double g = path_metric(s) - metric0_;
+  if (parent >= 0 && g < parent_g_ - 1e-9) negative_ = true;
+  if (space_.dominated(s, g)) {
+    ++stats_.dominated;
+    return;
+  }
+  double h = 0.0;
+  if (!negative_) {
+    ++stats_.evaluated;
+    h = heuristic_.estimate(s);
+    if (h == kDeadEnd) {
+      ++stats_.dead_ends;
+      return;
+    }
+  }
+  NodeInfo info{g, h, s.time, parent, label, false, false, !s.fired_now.empty(), ends_now};
+  const StateId id = space_.add(s, info);
+  const bool greedy = options_.mode == SearchMode::SATISFICING;
+  open_.push({greedy ? h : g + h, greedy ? g : h, seq_++, id.value()});
+}
+
+// The root, a snap, or time passing that ends a durative action exactly
+// now: VAL checks the goal at the plan's last happening, so a goal reached
+// by waiting alone counts only with --wait-for-goal.
+bool BestFirstSearch::goal_at_a_happening(StateId id) const {
+  const NodeInfo& node = space_.node(id);
+  if (options_.wait_for_goal || node.parent < 0 || node.label.kind == Label::Kind::SNAP) return true;
+  return node.ends_now;
+}
+
+void BestFirstSearch::expand(StateId id, const core::State& s) {
+  ++stats_.expanded;
+  parent_g_ = space_.node(id).g;
+  successors_.generate(s, prunes_, [&](const Label& label, const core::State& succ) {
+    // Did this step end a durative action exactly now (a happening VAL sees)?
+    bool ends_now = false;
+    for (const core::RunningAction& r : s.running) ends_now = ends_now || std::fabs(r.end() - succ.time) <= 1e-9;
+    consider(id.value(), label, succ, ends_now);
+  });
+}
+
+SearchEngine::Step BestFirstSearch::step() {
+  while (!open_.empty()) {
+    const OpenEntry top = open_.top();
+    open_.pop();
+    const StateId id(top.id);
+    NodeInfo& node = space_.node(id);
+    if (node.closed || node.dead) {  // superseded since it was queued
+      ++stats_.reopened_stale;
+      space_.release(id);
+      continue;
+    }
+    node.closed = true;
+    stats_.last_f = top.primary;
+    space_.state(id, current_);
+    space_.release(id);
+    if (sim_.goal_holds(current_) && goal_at_a_happening(id)) {
+      if (node.g < best_g_) {
+        best_g_ = node.g;
+        best_goal_ = id;
+        best_goal_state_ = current_;
+      }
+      // With non-negative increments the first goal popped is optimal (A*)
+      // or good enough (greedy). Otherwise keep going: branch and bound.
+      if (!negative_) return Step::DONE;
+      continue;
+    }
+    expand(id, current_);
+    return Step::CONTINUE;
+  }
+  return Step::DONE;
+}
+
+void BestFirstSearch::finish(bool stopped) {
+  if (best_goal_.valid() && (!stopped || negative_)) {
+    const double metric = task_.metric ? sim_.metric_value(best_goal_state_) : best_goal_state_.time;
+    space_.extract(best_goal_, best_goal_state_, metric, result_);
+    result_.status = SearchStatus::SOLVED;
+    result_.optimal = options_.mode == SearchMode::OPTIMAL && heuristic_.admissible() && !stopped &&
+                      options_.precision == 0.0;
+  }
+  result_.negative_increments = negative_;
+  report_progress(true);
+}
+
+}  // namespace pddl::planner
