@@ -39,12 +39,18 @@ int main(int argc, char** argv) {
   app.add_option("--validate-step", opt.validate_scan,
                  "longest stretch between condition checks when validating (s)")->check(CLI::PositiveNumber);
   app.add_option("--external-path", opt.external_path, "directory to search for external-function libraries");
-  app.add_flag("--wait-for-goal", opt.search.wait_for_goal,
-               "accept a goal that processes reach after the last action (ENHSP's @PlanEND; not a VAL plan)");
+  bool goal_at_last_step = false;
+  app.add_flag("--goal-at-last-step", goal_at_last_step,
+               "the goal must hold at the plan's last happening, as VAL checks it (default: a goal that processes "
+               "reach while the plan waits is a plan; it ends with '; t: @PlanEND')");
+  bool wait_for_goal = false;
+  app.add_flag("--wait-for-goal", wait_for_goal, "the default (kept for old scripts)");
   app.add_flag("--report", opt.report, "print a timeline of the plan and a summary (like the paper's Tables 2-3)");
   app.add_flag("--explain", opt.explain,
                "print what the planner proved about the task before searching (fluent roles, time shift, landmarks, chains)");
   app.add_flag("--quiet", opt.quiet, "no progress or statistics on stderr");
-  return pddl::parse_and_run(app, argc, argv, "planner",
-                             [&] { return pddl::planner::run(opt, std::cout, std::cerr); });
+  return pddl::parse_and_run(app, argc, argv, "planner", [&] {
+    opt.search.wait_for_goal = !goal_at_last_step;
+    return pddl::planner::run(opt, std::cout, std::cerr);
+  });
 }

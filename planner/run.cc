@@ -61,6 +61,13 @@ nlohmann::json statistics_json(const SearchResult& r) {
   return j;
 }
 
+// What the search minimises, as a person reads it.
+std::string minimised(const core::Task& task) {
+  if (!task.metric) return "total time (the problem states no metric; DiNo and UPMurphi do the same)";
+  return std::string(task.metric->minimize ? "the metric" : "minus the metric (it is maximised)") +
+         " of the problem's :metric";
+}
+
 void print_no_plan(std::ostream& err, const SearchResult& r, const SearchOptions& so) {
   err << "planner: no plan within the horizon of " << so.horizon << " s at dt " << so.dt
       << " s (every reachable state was explored)\n";
@@ -70,8 +77,8 @@ void print_no_plan(std::ostream& err, const SearchResult& r, const SearchOptions
     err << "planner:   " << count << " successors cut: " << why << '\n';
   }
   if (!so.wait_for_goal) {
-    err << "planner: the goal must hold at a happening, as VAL checks it; --wait-for-goal "
-           "also accepts a goal that processes reach after the last action\n";
+    err << "planner: with --goal-at-last-step the goal must hold at a happening, as VAL checks it; "
+           "without it, a goal that processes reach after the last action is a plan too\n";
   }
 }
 
@@ -104,6 +111,7 @@ std::optional<SearchResult> search_round(const core::Task& task, const TaskFacts
     return std::nullopt;
   }
   if (!opt.quiet) {
+    err << "[search] minimising " << minimised(task) << "\n";
     err << "[search] " << (opt.satisficing ? "greedy best-first" : "A*") << " with " << h->name() << ", dt "
         << so.dt << " s, horizon " << so.horizon << " s; metric increments "
         << (facts.metric_nonnegative ? "proven non-negative" : "not proven non-negative, checked on every transition")
@@ -114,20 +122,29 @@ std::optional<SearchResult> search_round(const core::Task& task, const TaskFacts
   jr = statistics_json(r);
   jr["dt"] = so.dt;
   jr["heuristic"] = h->name();
+  jr["minimised"] = minimised(task);
   return r;
 }
 
-// The written plan replayed in continuous time, in VAL's reading.
-bool check_plan(const core::Task& task, const RunOptions& opt, const SearchOptions& so, const SearchResult& r,
+// The written plan replayed in continuous time, in VAL's reading. A goal
+// reached by waiting is checked at the plan's end, `end` (in: the search's
+// goal time; out: the end that holds): the written steps sit up to a few
+// epsilons after the search's instants, so the goal may come as much later.
+bool check_plan(const core::Task& task, const RunOptions& opt, const SearchOptions& so, double& end,
                 std::vector<WrittenStep>& steps, nlohmann::json& jr, std::ostream& err) {
   core::SimOptions vo;
   vo.ordering = core::Ordering::VAL;
   vo.scan_step = opt.validate_scan;
-  // With --wait-for-goal the goal is checked at the plan's end time, as
-  // `validate --end-time` does; otherwise at the last happening (VAL).
-  const double end = so.wait_for_goal ? r.end_time : std::numeric_limits<double>::quiet_NaN();
-  core::ReplayResult check =
-      fit_to_val(task, steps, vo, opt.epsilon, 20 * (static_cast<int>(steps.size()) + 1), end);
+  if (!so.wait_for_goal) end = std::numeric_limits<double>::quiet_NaN();
+  const int moves = 20 * (static_cast<int>(steps.size()) + 1);
+  core::ReplayResult check = fit_to_val(task, steps, vo, opt.epsilon, moves, end);
+  double shift = 0.0;
+  for (const WrittenStep& w : steps) shift = std::max(shift, w.time - w.instant);
+  for (int k = 1; !check.valid() && check.outcome.ok() && so.wait_for_goal && k * opt.epsilon <= shift + opt.epsilon;
+       ++k) {
+    check = fit_to_val(task, steps, vo, opt.epsilon, moves, end + k * opt.epsilon);
+    if (check.valid()) end += k * opt.epsilon;
+  }
   const bool valid = check.valid();
   std::string why = !check.outcome.ok() ? core::describe(task, check.outcome)
                     : check.goal_reached ? "" : "the goal does not hold after the last step";
@@ -140,7 +157,7 @@ bool check_plan(const core::Task& task, const RunOptions& opt, const SearchOptio
 }
 
 void write_outputs(const core::Task& task, const TaskFacts& facts, const RunOptions& opt, const SearchOptions& so,
-                   const SearchResult& r, const std::vector<WrittenStep>& steps, nlohmann::json& jr,
+                   double goal_time, const std::vector<WrittenStep>& steps, nlohmann::json& jr,
                    std::ostream& out, std::ostream& err) {
   jr["plan"] = nlohmann::json::array();
   for (const WrittenStep& w : steps) {
@@ -149,13 +166,20 @@ void write_outputs(const core::Task& task, const TaskFacts& facts, const RunOpti
     jr["plan"].push_back(js);
   }
   const int decimals = time_decimals(opt.epsilon);
-  write_plan(out, steps, decimals);
-  if (so.wait_for_goal) {
-    out << "; the goal holds at t=" << r.end_time << " after waiting (validate --end-time " << r.end_time << ")\n";
+  // Where the goal holds only after waiting past the last happening, the
+  // plan says where it ends, in a comment that VAL skips.
+  const std::optional<double> end =
+      so.wait_for_goal ? plan_end_after_waiting(steps, goal_time, opt.epsilon) : std::nullopt;
+  if (end) {
+    jr["plan_end"] = *end;
+    err << "[plan] the goal holds only after waiting until t=" << *end
+        << ": the plan ends with '; t: @PlanEND', which `validate` reads; VAL checks the goal at the last step "
+           "and rejects such a plan\n";
   }
+  write_plan(out, steps, decimals, end);
   if (!opt.plan_out.empty()) {
     std::ofstream f(opt.plan_out);
-    write_plan(f, steps, decimals);
+    write_plan(f, steps, decimals, end);
     if (!f) err << "planner: cannot write " << opt.plan_out << '\n';
   }
   if (opt.report) {
@@ -184,14 +208,15 @@ int plan(const core::Task& task, const TaskFacts& facts, const RunOptions& opt, 
       return report_failure(err, *r, so);
     }
     std::vector<WrittenStep> steps = schedule_for_val(task, r->plan, opt.epsilon);
-    const bool valid = opt.no_validate || check_plan(task, opt, so, *r, steps, jr, err);
+    double end = r->end_time;
+    const bool valid = opt.no_validate || check_plan(task, opt, so, end, steps, jr, err);
     if (!valid && round < opt.refine) {
       json["rounds"].push_back(jr);
       so.dt /= 2;
       err << "[refine] searching again with dt " << so.dt << " s\n";
       continue;
     }
-    write_outputs(task, facts, opt, so, *r, steps, jr, out, err);
+    write_outputs(task, facts, opt, so, end, steps, jr, out, err);
     json["rounds"].push_back(jr);
     return valid ? EXIT_SOLVED : EXIT_PLAN_INVALID;
   }

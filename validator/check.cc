@@ -350,12 +350,19 @@ CheckResult check_plan(const core::Task& task, const Plan& plan, const CheckOpti
   }
   double end_time =
       options.use_end_time && plan.end_time ? *plan.end_time : std::numeric_limits<double>::quiet_NaN();
+  // The plan end our planner declares (`; t: @PlanEND`) counts without a flag.
+  if (std::isnan(end_time) && plan.declared_end) end_time = *plan.declared_end;
   if (options.wait > 0) {
     double last = resolved->empty() ? 0.0 : resolved->back().time;
     end_time = std::isnan(end_time) ? last + options.wait : std::max(end_time, last + options.wait);
   }
   Recorder recorder(task, options.record_trace, result);
   core::ReplayResult r = core::replay(task, *resolved, so, options.tolerance, &recorder, end_time);
+  if (!options.use_end_time && plan.declared_end) {
+    report.warnings.push_back("the plan declares its end at " + format_number(*plan.declared_end) +
+                              " ('; t: @PlanEND'): time passes to it before the goal is checked; "
+                              "VAL ignores the comment and checks the goal after the last step");
+  }
 
   // The trace ends with the state where the replay stopped: at the
   // violation, or at the goal check.

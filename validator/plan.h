@@ -45,6 +45,11 @@ struct Plan {
   // Where the plan says time stops: ENHSP's `t: @PlanEND`, or the target of
   // its last `-----waiting---- [t]` line. The goal is checked there.
   std::optional<double> end_time;
+  // `; t: @PlanEND` (a comment, so VAL ignores it), as our planner writes it
+  // when the goal holds only after waiting past the last step: the plan
+  // declares that time passes to t before the goal is checked. Used without
+  // --end-time; VAL checks the goal at the last step instead.
+  std::optional<double> declared_end;
   std::string dialect;  // one of the DIALECT_* names
   // `t: [event] (name args)` lines: events a plan's author expects to fire.
   // Not steps to execute; kept so that a report can compare them.

@@ -90,6 +90,23 @@ struct Item {
   ast::SourceLocation loc;
 };
 
+// `; t: @PlanEND`, the plan end our planner declares in a comment: t.
+std::optional<double> declared_plan_end(std::string_view line) {
+  std::size_t i = 0;
+  while (i < line.size() && is_space(line[i])) ++i;
+  if (i >= line.size() || line[i] != ';') return std::nullopt;
+  std::string_view rest = line.substr(i + 1);
+  const std::size_t at = rest.find("@PlanEND");
+  const std::size_t colon = rest.find(':');
+  if (at == std::string_view::npos || colon == std::string_view::npos || colon > at) return std::nullopt;
+  const std::string number(trim(rest.substr(0, colon)));
+  if (number.empty() || !trim(rest.substr(colon + 1, at - colon - 1)).empty()) return std::nullopt;
+  char* stop = nullptr;
+  const double t = std::strtod(number.c_str(), &stop);
+  if (stop != number.c_str() + number.size() || !std::isfinite(t) || t < 0) return std::nullopt;
+  return t;
+}
+
 // `;` starts a comment, except inside brackets (LPG's `[D:1; C:0.1]`).
 std::string_view strip_comment(std::string_view line) {
   int depth = 0;
@@ -329,7 +346,9 @@ std::optional<Plan> read_plan(std::string_view text, const std::string& file,
 
   std::vector<Item> items;
   std::size_t errors = 0;
+  std::optional<double> declared_end;
   for (std::size_t i = begin; i < end; ++i) {
+    if (auto t = declared_plan_end(lines[i].text)) declared_end = std::max(declared_end.value_or(*t), *t);
     LineParser parser(lines[i], file, sink);
     std::optional<Item> item = parser.parse();
     if (parser.failed()) {
@@ -390,6 +409,7 @@ std::optional<Plan> read_plan(std::string_view text, const std::string& file,
     }
   }
   plan.end_time = plan_end ? plan_end : last_wait;
+  plan.declared_end = declared_end;
 
   if (section) {
     plan.dialect = DIALECT_ENHSP_LOG;

@@ -44,7 +44,7 @@ std::optional<std::vector<ResolvedStep>> resolve_plan(const Task& task,
 }
 
 const std::string& snap_name(const Task& task, const Snap& snap) {
-  if (snap.kind == Snap::Kind::START) return task.durative_actions[static_cast<std::size_t>(snap.index)].name;
+  if (snap.kind != Snap::Kind::ACTION) return task.durative_actions[static_cast<std::size_t>(snap.index)].name;
   return task.actions[static_cast<std::size_t>(snap.index)].name;
 }
 

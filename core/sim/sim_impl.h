@@ -4,6 +4,7 @@
 // them instead of allocating.
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -24,6 +25,18 @@ struct Part {
   const std::vector<EffectSet>* effects = nullptr;
   const Footprint* footprint = nullptr;
   std::int32_t running_slot = -1;  // DURATIVE_END: index into State::running
+  bool open = false;                 // DURATIVE_START of an open instance; DURATIVE_END by an END snap
+  // DURATIVE_START, open: the bounds fixed at the start (duration holds the longest).
+  double min_duration = 0.0;
+  bool min_open = false, max_open = false;
+};
+
+// The duration constraints of a start, evaluated on the state it meets:
+// lo <= (or <) ?duration <= (or <) hi.
+struct DurationBounds {
+  double lo = 0.0, hi = std::numeric_limits<double>::infinity();
+  bool lo_open = false, hi_open = false;
+  bool exact = false;  // an (= ?duration c) constraint: lo == hi
 };
 
 // A condition whose truth value is monitored while time passes.
@@ -61,7 +74,9 @@ struct Simulator::Impl {
   Outcome failure(Violation v, Subject subject, std::int32_t index, double time) const;
   Outcome explain(Violation v, Subject subject, std::int32_t index, const State& s,
                   const Condition& c, double duration) const;
-  Part make_part(const Snap& snap) const;
+  Part make_part(const Snap& snap, const State& s) const;
+  DurationBounds duration_bounds(const DurativeAction& d, const State& s) const;
+  Outcome check_duration(const State& s, const Part& p) const;
   void trace_happening(Subject subject, std::int32_t index, const State& s) const;
   void set_time(State& s, double t) const;
 

@@ -56,7 +56,7 @@ void Simulator::Impl::trace_happening(Subject subject, std::int32_t index, const
   if (trace) trace->on_happening(subject, index, s.time, s);
 }
 
-Part Simulator::Impl::make_part(const Snap& snap) const {
+Part Simulator::Impl::make_part(const Snap& snap, const State& s) const {
   Part p;
   p.index = snap.index;
   if (snap.kind == Snap::Kind::ACTION) {
@@ -65,15 +65,101 @@ Part Simulator::Impl::make_part(const Snap& snap) const {
     p.pre = &a.precondition;
     p.effects = &a.effects;
     p.footprint = &action_fp[static_cast<std::size_t>(snap.index)];
-  } else {
-    const DurativeAction& d = task.durative_actions[static_cast<std::size_t>(snap.index)];
+    return p;
+  }
+  const DurativeAction& d = task.durative_actions[static_cast<std::size_t>(snap.index)];
+  if (snap.kind == Snap::Kind::START) {
     p.subject = Subject::DURATIVE_START;
+    p.open = snap.open;
+    // An open start's conditions and effects do not read ?duration (the
+    // planner opens only such actions); its longest duration stands in.
     p.duration = snap.duration;
+    if (snap.open) {
+      const DurationBounds b = duration_bounds(d, s);
+      p.duration = b.hi;
+      p.min_duration = std::max(0.0, b.lo);
+      p.min_open = b.lo_open;
+      p.max_open = b.hi_open;
+    }
     p.pre = &d.at_start;
     p.effects = &d.start_effects;
     p.footprint = &start_fp[static_cast<std::size_t>(snap.index)];
+    return p;
+  }
+  // END: the earliest-started open instance of d [DurativeOpenEnd].
+  p.subject = Subject::DURATIVE_END;
+  p.open = true;
+  p.pre = &d.at_end;
+  p.effects = &d.end_effects;
+  p.footprint = &end_fp[static_cast<std::size_t>(snap.index)];
+  for (std::size_t i = 0; i < s.running.size(); ++i) {
+    const RunningAction& r = s.running[i];
+    if (r.open && r.action.value() == snap.index) {
+      p.running_slot = static_cast<std::int32_t>(i);
+      p.duration = s.time - r.start;
+      break;
+    }
   }
   return p;
+}
+
+DurationBounds Simulator::Impl::duration_bounds(const DurativeAction& d, const State& s) const {
+  DurationBounds b;
+  const EvalContext ctx = context(s, 0.0);
+  for (const DurationConstraint& dc : d.duration) {
+    const double v = evaluate(dc.bound, ctx);
+    switch (dc.op) {
+      case CmpOp::EQ: b.lo = b.hi = v; b.exact = true; break;
+      case CmpOp::GE: if (v >= b.lo) { b.lo = v; b.lo_open = false; } break;
+      case CmpOp::GT: if (v >= b.lo) { b.lo = v; b.lo_open = true; } break;
+      case CmpOp::LE: if (v <= b.hi) { b.hi = v; b.hi_open = false; } break;
+      case CmpOp::LT: if (v <= b.hi) { b.hi = v; b.hi_open = true; } break;
+      case CmpOp::NE: break;
+    }
+  }
+  return b;
+}
+
+// [DurationConstraints] A closed start's ?duration must meet its
+// constraints; [DurationNonNegative] it must be a number >= 0. An open start
+// needs some duration to be possible; its end (an END snap, or the longest
+// duration reached) must meet the bounds fixed at the start.
+Outcome Simulator::Impl::check_duration(const State& s, const Part& p) const {
+  auto violated = [&](double lhs, CmpOp op, double rhs) {
+    Outcome o = failure(Violation::DURATION, p.subject, p.index, s.time);
+    o.has_comparison = true;
+    o.lhs = lhs;
+    o.op = op;
+    o.rhs = rhs;
+    return o;
+  };
+  const DurativeAction& d = task.durative_actions[static_cast<std::size_t>(p.index)];
+  if (p.subject == Subject::DURATIVE_START && !p.open) {
+    if (!(p.duration >= 0.0)) return violated(p.duration, CmpOp::GE, 0.0);
+    const EvalContext ctx = context(s, p.duration);
+    for (const DurationConstraint& dc : d.duration) {
+      const double bound = evaluate(dc.bound, ctx);
+      if (!compare_with_slack(p.duration, dc.op, bound, options.slack)) return violated(p.duration, dc.op, bound);
+    }
+    return {};
+  }
+  if (p.subject == Subject::DURATIVE_START) {
+    const DurationBounds b = duration_bounds(d, s);
+    const double lo = std::max(0.0, b.lo);
+    if (std::isnan(b.lo) || std::isnan(b.hi) || lo > b.hi || (lo == b.hi && (b.lo_open || b.hi_open))) {
+      return violated(lo, b.lo_open || b.hi_open ? CmpOp::LT : CmpOp::LE, b.hi);
+    }
+    return {};
+  }
+  if (p.running_slot < 0) return failure(Violation::BAD_REQUEST, p.subject, p.index, s.time);
+  const RunningAction& r = s.running[static_cast<std::size_t>(p.running_slot)];
+  if (!r.open) return {};
+  const double elapsed = s.time - r.start;
+  if (r.min_open ? !(elapsed > r.min_duration - options.slack) : !(elapsed >= r.min_duration - options.slack)) {
+    return violated(elapsed, r.min_open ? CmpOp::GT : CmpOp::GE, r.min_duration);
+  }
+  if (r.max_open && !(elapsed < r.duration + options.slack)) return violated(elapsed, CmpOp::LT, r.duration);
+  return {};
 }
 
 // Everything scheduled for now: end snaps [DurativeEndScheduled] and timed
@@ -91,6 +177,7 @@ void Simulator::Impl::collect_due(const State& s, std::vector<Part>& out) const 
     p.effects = &d.end_effects;
     p.footprint = &end_fp[r.action.index()];
     p.running_slot = static_cast<std::int32_t>(i);
+    p.open = r.open;
     out.push_back(p);
   }
   for (std::size_t i = s.next_timed_effect; i < task.timed_effects.size(); ++i) {
@@ -105,22 +192,11 @@ void Simulator::Impl::collect_due(const State& s, std::vector<Part>& out) const 
 }
 
 // Preconditions are checked on the state the happening meets; a start snap
-// also checks its duration constraints [DurationConstraints].
+// also checks its duration constraints [DurationConstraints], an end snap
+// of an open instance the bounds its start fixed [DurativeOpenEnd].
 Outcome Simulator::Impl::check_part(const State& s, const Part& p) const {
-  if (p.subject == Subject::DURATIVE_START) {
-    const DurativeAction& d = task.durative_actions[static_cast<std::size_t>(p.index)];
-    const EvalContext ctx = context(s, p.duration);
-    for (const DurationConstraint& dc : d.duration) {
-      const double bound = evaluate(dc.bound, ctx);
-      if (!compare_with_slack(p.duration, dc.op, bound, options.slack)) {
-        Outcome o = failure(Violation::DURATION, p.subject, p.index, s.time);
-        o.has_comparison = true;
-        o.lhs = p.duration;
-        o.op = dc.op;
-        o.rhs = bound;
-        return o;
-      }
-    }
+  if (p.subject == Subject::DURATIVE_START || p.subject == Subject::DURATIVE_END) {
+    if (Outcome o = check_duration(s, p); !o.ok()) return o;
   }
   if (p.pre && !holds(*p.pre, s, p.duration)) {
     return explain(Violation::PRECONDITION, p.subject, p.index, s, *p.pre, p.duration);
@@ -165,7 +241,9 @@ void Simulator::Impl::apply_parts(State& s, std::span<const Part> ps) {
     if (v == 0.0) v = 0.0;  // canonical zero: -0.0 would make equal states differ
   }
   for (const Part& p : ps) {
-    if (p.subject == Subject::DURATIVE_START) {
+    if (p.subject == Subject::DURATIVE_START && p.open) {
+      s.running.push_back({DurativeId(p.index), s.time, p.duration, p.min_duration, true, p.min_open, p.max_open});
+    } else if (p.subject == Subject::DURATIVE_START) {
       s.running.push_back({DurativeId(p.index), s.time, p.duration});
     } else if (p.subject == Subject::DURATIVE_END) {
       ended_slots.push_back(p.running_slot);
@@ -302,7 +380,7 @@ Outcome Simulator::Impl::settle(State& s) {
 Outcome Simulator::Impl::happening(State& s, std::span<const Snap> snaps) {
   for (const Snap& sn : snaps) {
     const std::size_t limit = sn.kind == Snap::Kind::ACTION ? task.actions.size()
-                                                            : task.durative_actions.size();
+                                                            : task.durative_actions.size();  // START, END
     if (sn.index < 0 || static_cast<std::size_t>(sn.index) >= limit) {
       return failure(Violation::BAD_REQUEST, Subject::NONE, sn.index, s.time);
     }
@@ -310,7 +388,7 @@ Outcome Simulator::Impl::happening(State& s, std::span<const Snap> snaps) {
   if (options.ordering == Ordering::SEQUENTIAL) {
     if (Outcome o = settle(s); !o.ok()) return o;
     for (const Snap& sn : snaps) {
-      const Part p = make_part(sn);
+      const Part p = make_part(sn, s);
       if (Outcome o = check_part(s, p); !o.ok()) return o;
       apply_parts(s, std::span<const Part>(&p, 1));
       if (Outcome o = cascade(s); !o.ok()) return o;
@@ -321,7 +399,7 @@ Outcome Simulator::Impl::happening(State& s, std::span<const Snap> snaps) {
   // state it meets, mutex if they interfere [MutexSnaps].
   std::vector<Part> all;
   collect_due(s, all);
-  for (const Snap& sn : snaps) all.push_back(make_part(sn));
+  for (const Snap& sn : snaps) all.push_back(make_part(sn, s));
   for (const Part& p : all) {
     if (Outcome o = check_part(s, p); !o.ok()) return o;
   }
@@ -383,7 +461,7 @@ bool Simulator::applicable(const State& state, const Snap& snap) const {
     return impl_->holds(task_.actions[static_cast<std::size_t>(snap.index)].precondition, state);
   }
   if (static_cast<std::size_t>(snap.index) >= task_.durative_actions.size()) return false;
-  return impl_->check_part(state, impl_->make_part(snap)).ok();
+  return impl_->check_part(state, impl_->make_part(snap, state)).ok();
 }
 
 Outcome Simulator::apply_happening(State& state, std::span<const Snap> snaps) {

@@ -77,15 +77,22 @@ struct SimOptions {
 
 // One element of a happening.
 struct Snap {
-  enum class Kind : std::uint8_t { ACTION, START };
+  enum class Kind : std::uint8_t { ACTION, START, END };
   Kind kind = Kind::ACTION;
   std::int32_t index = -1;  // ActionId or DurativeId
-  double duration = 0.0;    // START: the ?duration chosen
-  static Snap action(ActionId a) { return {Kind::ACTION, a.value(), 0.0}; }
-  static Snap start(DurativeId d, double duration) { return {Kind::START, d.value(), duration}; }
+  double duration = 0.0;    // START: the ?duration chosen (closed starts)
+  bool open = false;        // START: the duration is decided by a later END
+  static Snap action(ActionId a) { return {Kind::ACTION, a.value(), 0.0, false}; }
+  static Snap start(DurativeId d, double duration) { return {Kind::START, d.value(), duration, false}; }
+  // [DurativeOpenEnd] A start whose duration is chosen later: the instance
+  // runs until an END snap of the same action ends it, or until the longest
+  // duration its constraints allow.
+  static Snap start_open(DurativeId d) { return {Kind::START, d.value(), 0.0, true}; }
+  // Ends the earliest-started open instance of d now.
+  static Snap end(DurativeId d) { return {Kind::END, d.value(), 0.0, false}; }
   bool operator==(const Snap&) const = default;
 };
-// End snaps are not given by the caller: a running action ends at
+// A closed start's end snap is not given by the caller: the instance ends at
 // start + duration by itself [DurativeEndScheduled].
 
 enum class Violation : std::uint8_t {

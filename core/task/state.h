@@ -15,10 +15,20 @@ namespace pddl::core {
 
 // One running instance of a durative action, started at `start` with the
 // ?duration `duration`. Its end snap is due at end().
+//
+// An open instance (the planner's: its duration is a decision taken later)
+// may end by an explicit end snap at any instant its duration constraints
+// allow, evaluated when it started: elapsed time >= min_duration (> when
+// min_open) and <= duration (< when max_open). If nothing ends it, it ends
+// at end(), its longest duration (never, when that is infinite).
 struct RunningAction {
   DurativeId action;
   double start = 0.0;
   double duration = 0.0;
+  double min_duration = 0.0;  // open only
+  bool open = false;
+  bool min_open = false;
+  bool max_open = false;
   double end() const { return start + duration; }
   bool operator==(const RunningAction&) const = default;
 };

@@ -132,4 +132,43 @@ std::vector<AtomGroup> find_exactly_one_groups(const core::Task& task) {
   return groups;
 }
 
+namespace {
+
+// Does some unconditional effect set of `effects` delete `atom`?
+bool deletes(const std::vector<core::EffectSet>& effects, core::AtomId atom) {
+  for (const core::EffectSet& e : effects) {
+    if (e.condition.kind == core::Condition::Kind::TRUE && contains(e.dels, atom)) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+OneShot find_one_shot(const core::Task& task) {
+  std::vector<bool> added(task.atom_names.size(), false);
+  auto mark = [&](const std::vector<core::EffectSet>& effects) {
+    for (const core::EffectSet& e : effects)
+      for (core::AtomId a : e.adds) added[a.index()] = true;
+  };
+  for (const auto& a : task.actions) mark(a.effects);
+  for (const auto& e : task.events) mark(e.effects);
+  for (const auto& d : task.durative_actions) {
+    mark(d.start_effects);
+    mark(d.end_effects);
+  }
+  for (const auto& te : task.timed_effects)
+    for (core::AtomId a : te.effect.adds) added[a.index()] = true;
+  for (const auto& ax : task.axioms) added[ax.head.index()] = true;
+  auto consumes = [&](const core::Condition& pre, const std::vector<core::EffectSet>& effects) {
+    for (core::AtomId a : required_atoms(pre))
+      if (!added[a.index()] && deletes(effects, a)) return true;
+    return false;
+  };
+  OneShot out;
+  for (const auto& a : task.actions) out.actions.push_back(consumes(a.precondition, a.effects));
+  for (const auto& e : task.events) out.events.push_back(consumes(e.precondition, e.effects));
+  for (const auto& d : task.durative_actions) out.starts.push_back(consumes(d.at_start, d.start_effects));
+  return out;
+}
+
 }  // namespace pddl::planner

@@ -29,4 +29,15 @@ inline bool contains(const std::vector<core::AtomId>& atoms, core::AtomId a) {
 // Atoms a condition requires to be true (its top-level conjunction).
 std::vector<core::AtomId> required_atoms(const core::Condition& c);
 
+// Operators that can happen at most once on any path: each requires an atom
+// that it deletes unconditionally and that nothing ever adds (the solar
+// rover's switchGenBatteryOn consumes gboff; its sunshine event, night).
+// By index into Task::actions, Task::events, and (for the start snap)
+// Task::durative_actions.
+struct OneShot {
+  std::vector<bool> actions, events, starts;
+};
+
+OneShot find_one_shot(const core::Task& task);
+
 }  // namespace pddl::planner

@@ -75,6 +75,7 @@ TaskFacts analyse_task(const core::Task& task, const AnalysisOptions& options) {
   f.options = options;
   f.bounds = find_task_bounds(task, options.horizon);
   f.groups = find_exactly_one_groups(task);
+  f.one_shot = find_one_shot(task);
   f.roles = analyse_variables(task, options.dominance);
   f.safe = SafeLevels(task, f.roles, f.bounds);
   if (options.dominance) {
@@ -109,6 +110,18 @@ std::vector<std::string> explain(const core::Task& task, const TaskFacts& f) {
   deadline << "goal deadline: " << f.bounds.deadline << " s (horizon " << f.bounds.horizon << " s)";
   out.push_back(deadline.str());
   out.push_back("exactly-one groups: " + std::to_string(f.groups.size()));
+  std::string once;
+  auto list = [&](const std::vector<bool>& pick, auto&& name) {
+    for (std::size_t i = 0; i < pick.size(); ++i) {
+      if (!pick[i]) continue;
+      if (!once.empty()) once += ", ";
+      once += name(i);
+    }
+  };
+  list(f.one_shot.actions, [&](std::size_t i) { return task.actions[i].name; });
+  list(f.one_shot.events, [&](std::size_t i) { return task.events[i].name; });
+  list(f.one_shot.starts, [&](std::size_t i) { return task.durative_actions[i].name; });
+  out.push_back("at most once on any path: " + (once.empty() ? std::string("none") : once));
   for (std::size_t x = 0; x < n; ++x) pick[x] = f.safe.level_known(x);
   out.push_back("safe levels: " + names(task, pick));
   for (std::size_t x = 0; x < n; ++x) pick[x] = f.shift.enabled && f.shift.rate[x] != 0.0;

@@ -41,6 +41,7 @@ struct TaskFacts {
   AnalysisOptions options;
   TaskBounds bounds;
   std::vector<AtomGroup> groups;
+  OneShot one_shot;
   VariableRoles roles;
   SafeLevels safe;
   TimeShift shift;

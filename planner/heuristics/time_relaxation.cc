@@ -15,7 +15,6 @@ using core::Op;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr int kMaxClosureRounds = 16;
-constexpr int kMaxEnclosureRounds = 4;
 
 // Fluents whose box can matter: read by a condition, or by the change of
 // one that is. Others (the rover's charge and cost) are not tracked in the
@@ -89,6 +88,24 @@ TimeRelaxationHeuristic::TimeRelaxationHeuristic(const core::Task& task, const T
     mode_group_ = facts.progress->mode_group;
     progress_.emplace(task, facts, options.dt);
   }
+  // One-shot operators apply once, at the first layer where they can, where
+  // their numeric effects are constants c: then every real trajectory that
+  // applies one later, z + c from then on, is the trajectory z shifted by c
+  // from that first layer on, whose rates are rates at points of the box, so
+  // the layers' enclosures hold it. (A value read off the box could be
+  // larger later, so non-constant effects saturate as usual.)
+  auto constant_effects = [&](const std::vector<core::EffectSet>& effects) {
+    for (const auto& es : effects)
+      for (const auto& ne : es.numeric)
+        if (!ne.value.is_constant()) return false;
+    return true;
+  };
+  for (std::size_t a = 0; a < task.actions.size(); ++a)
+    once_actions_.push_back(facts.one_shot.actions[a] && constant_effects(task.actions[a].effects));
+  for (std::size_t e = 0; e < task.events.size(); ++e)
+    once_events_.push_back(facts.one_shot.events[e] && constant_effects(task.events[e].effects));
+  for (std::size_t d = 0; d < task.durative_actions.size(); ++d)
+    once_starts_.push_back(facts.one_shot.starts[d] && constant_effects(task.durative_actions[d].start_effects));
 }
 
 bool TimeRelaxationHeuristic::possible(const Condition& c) {
@@ -117,7 +134,7 @@ bool TimeRelaxationHeuristic::possible(const Condition& c) {
   return true;
 }
 
-void TimeRelaxationHeuristic::apply(const core::EffectSet& es, bool& changed) {
+void TimeRelaxationHeuristic::apply(const core::EffectSet& es, bool& changed, bool once) {
   if (!possible(es.condition)) return;
   for (core::AtomId a : es.adds) {
     if (!can_true_[a.index()]) can_true_[a.index()] = changed = true;
@@ -133,14 +150,21 @@ void TimeRelaxationHeuristic::apply(const core::EffectSet& es, bool& changed) {
     Interval b = box_[x];
     switch (ne.op) {
       case core::AssignOp::ASSIGN: b = hull(b, v); break;
-      // Applied as often as the relaxation likes: saturate.
       case core::AssignOp::INCREASE:
+      case core::AssignOp::DECREASE:
+        if (once) {  // [OneShotOnce]: the value before or after the one application
+          const double sign = ne.op == core::AssignOp::INCREASE ? 1.0 : -1.0;
+          b = hull(b, Interval{b.lo + std::min(sign * v.lo, sign * v.hi), b.hi + std::max(sign * v.lo, sign * v.hi)});
+          break;
+        }
+        if (ne.op == core::AssignOp::DECREASE) {
+          if (v.hi > 0) b.lo = -kInf;
+          if (v.lo < 0) b.hi = kInf;
+          break;
+        }
+        // Applied as often as the relaxation likes: saturate.
         if (v.hi > 0) b.hi = kInf;
         if (v.lo < 0) b.lo = -kInf;
-        break;
-      case core::AssignOp::DECREASE:
-        if (v.hi > 0) b.lo = -kInf;
-        if (v.lo < 0) b.hi = kInf;
         break;
       case core::AssignOp::SCALE_UP:
       case core::AssignOp::SCALE_DOWN:
@@ -155,6 +179,28 @@ void TimeRelaxationHeuristic::apply(const core::EffectSet& es, bool& changed) {
   }
 }
 
+void TimeRelaxationHeuristic::apply_all(const std::vector<core::EffectSet>& effects, bool& changed, bool one_shot,
+                                        std::vector<bool>& used, std::size_t index) {
+  if (one_shot) {
+    if (used[index]) return;
+    used[index] = changed = true;
+  }
+  for (const auto& es : effects) apply(es, changed, one_shot);
+}
+
+// The least ?duration the constraints allow over the current box.
+double TimeRelaxationHeuristic::least_duration(const core::DurativeAction& d) {
+  IntervalContext ctx{box_, Interval::everything(), Interval::everything(), &task_.externals};
+  double lo = 0.0;
+  for (const core::DurationConstraint& c : d.duration) {
+    if (c.op == core::CmpOp::EQ || c.op == core::CmpOp::GE || c.op == core::CmpOp::GT) {
+      const double v = evaluate_interval(c.bound, ctx, scratch_).lo;
+      if (!std::isnan(v)) lo = std::max(lo, v);
+    }
+  }
+  return lo;
+}
+
 void TimeRelaxationHeuristic::closure(double time) {
   bool changed = false;
   while (next_timed_ < task_.timed_effects.size() &&
@@ -166,21 +212,25 @@ void TimeRelaxationHeuristic::closure(double time) {
   for (int round = 0; round < kMaxClosureRounds; ++round) {
     changed = false;
     if (round == kMaxClosureRounds - 1) before = box_;
-    for (const auto& a : task_.actions) {
-      if (!possible(a.precondition)) continue;
-      for (const auto& es : a.effects) apply(es, changed);
+    for (std::size_t a = 0; a < task_.actions.size(); ++a) {
+      if (!possible(task_.actions[a].precondition)) continue;
+      apply_all(task_.actions[a].effects, changed, once_actions_[a], used_actions_, a);
     }
-    for (const auto& e : task_.events) {
-      if (!possible(e.precondition)) continue;
-      for (const auto& es : e.effects) apply(es, changed);
+    for (std::size_t e = 0; e < task_.events.size(); ++e) {
+      if (!possible(task_.events[e].precondition)) continue;
+      apply_all(task_.events[e].effects, changed, once_events_[e], used_events_, e);
     }
     for (std::size_t d = 0; d < task_.durative_actions.size(); ++d) {
       const core::DurativeAction& da = task_.durative_actions[d];
       if (possible(da.at_start)) {
-        if (!started_[d]) started_[d] = changed = true;
-        for (const auto& es : da.start_effects) apply(es, changed);
+        if (!started_[d]) {
+          started_[d] = changed = true;
+          earliest_end_[d] = std::min(earliest_end_[d], time + least_duration(da));
+        }
+        apply_all(da.start_effects, changed, once_starts_[d], used_starts_, d);
       }
-      if (started_[d] && possible(da.at_end)) {
+      // [EndsAfterDurations]
+      if (started_[d] && earliest_end_[d] <= time + 1e-9 && possible(da.at_end)) {
         for (const auto& es : da.end_effects) apply(es, changed);
       }
     }
@@ -281,68 +331,6 @@ double TimeRelaxationHeuristic::metric_rate_lower_bound() {
   can_true_ = saved_true;
   can_false_ = saved_false;
   return best == kInf ? 0.0 : best;
-}
-
-double TimeRelaxationHeuristic::estimate(const core::State& s) {
-  std::size_t n = s.values.size();
-  box_.resize(n);
-  clock_origin_.assign(n, 0.0);
-  for (std::size_t x = 0; x < n; ++x) {
-    double v = s.values[x];
-    box_[x] = std::isnan(v) ? Interval::everything() : Interval::point(v);
-    if (!std::isnan(clock_rate_[x])) clock_origin_[x] = v - clock_rate_[x] * s.time;
-  }
-  can_true_.assign(s.atoms.begin(), s.atoms.end());
-  can_false_.resize(s.atoms.size());
-  for (std::size_t i = 0; i < s.atoms.size(); ++i) can_false_[i] = !s.atoms[i];
-  started_.assign(task_.durative_actions.size(), false);
-  for (const auto& r : s.running) started_[r.action.index()] = true;
-  next_timed_ = s.next_timed_effect;
-
-  double progress = progress_ ? progress_->estimate(s) : 0.0;
-  if (progress == kDeadEnd || !layers_) return progress;
-  closure(s.time);
-  if (possible(task_.goal)) return progress;
-  const double dt = options_.dt;
-  double h = 0.0;
-  double t = s.time;
-  std::vector<Interval> start;
-  while (true) {
-    if (t + dt > options_.horizon + 1e-9) return kDeadEnd;
-    // The box that holds every state during [t, t + dt].
-    start = box_;
-    for (int round = 0; round < kMaxEnclosureRounds; ++round) {
-      rates(rate_);
-      enclosure_ = start;
-      for (std::size_t x = 0; x < n; ++x) {
-        Interval moved = {start[x].lo + dt * std::min(0.0, rate_[x].lo),
-                          start[x].hi + dt * std::max(0.0, rate_[x].hi)};
-        if (std::isnan(moved.lo)) moved.lo = -kInf;
-        if (std::isnan(moved.hi)) moved.hi = kInf;
-        enclosure_[x] = intersect(hull(start[x], moved), constraint_box_[x]);
-      }
-      bool stable = enclosure_ == box_;
-      box_ = enclosure_;
-      set_clocks(t, dt);
-      if (stable) break;
-      if (round == kMaxEnclosureRounds - 1) {
-        rates(rate_);  // rates over the final box, for the widening test below
-        for (std::size_t x = 0; x < n; ++x) {
-          if (std::isnan(clock_rate_[x]) && !(box_[x] == start[x])) box_[x] = constraint_box_[x];
-        }
-      }
-    }
-    // Events (and anything else) whose conditions can hold somewhere in
-    // the layer may switch modes in the middle of it (the shuttle's cooling
-    // ends half-way through a step): let them apply before bounding the
-    // rate, so that every mode the layer can be in counts.
-    closure(t + dt);
-    h += dt * metric_rate_lower_bound();
-    t += dt;
-    set_clocks(t, 0.0);
-    closure(t);
-    if (possible(task_.goal)) return std::max({0.0, h, progress});
-  }
 }
 
 }  // namespace pddl::planner

@@ -12,6 +12,21 @@
 // precondition-free process changes, at a constant rate (the rover's clock),
 // are known exactly at every time.
 //
+// Two rules keep the relaxation from reaching everything at once:
+//  - [EndsAfterDurations] a durative action's end effects apply no earlier
+//    than its earliest end: a running instance's end (closed) or start plus
+//    least duration (open); an instance the relaxation starts at t, at t plus
+//    the least duration its constraints allow over the box;
+//  - [OneShotOnce] an operator that consumes an atom nothing adds
+//    (analysis/mutex_groups.h: OneShot) applies its constant numeric effects
+//    once, not as often as it likes (the solar rover's energy cannot come
+//    from switching the general battery on five times).
+// Layers where nothing discrete can change are taken several at a time
+// [LayerJumps]: a jump over k layers encloses every state of the whole span;
+// it is kept only when, over that larger box, no new atom, start, one-shot or
+// the goal becomes possible and no timed effect or earliest end falls inside,
+// so the first layer at which the goal can hold is never skipped.
+//
 // Every real trajectory stays inside the relaxed one, so the first boundary
 // at which the goal can hold bounds the time a plan still needs from below.
 // The estimate is the least the metric can grow until then:
@@ -51,9 +66,30 @@ class TimeRelaxationHeuristic final : public Heuristic {
   bool has_progress_bound() const { return progress_ && progress_->active(); }
 
  private:
+  // The discrete part of the working state, to undo a layer jump.
+  struct Discrete {
+    std::vector<bool> can_true, can_false, started, used_actions, used_events, used_starts;
+    std::vector<double> earliest_end;
+    std::size_t next_timed = 0;
+    bool operator==(const Discrete&) const = default;
+  };
+
   bool possible(const core::Condition& c);
-  void apply(const core::EffectSet& es, bool& changed);
+  // `once`: numeric effects apply at most once [OneShotOnce].
+  void apply(const core::EffectSet& es, bool& changed, bool once = false);
+  void apply_all(const std::vector<core::EffectSet>& effects, bool& changed, bool one_shot,
+                 std::vector<bool>& used, std::size_t index);
+  double least_duration(const core::DurativeAction& d);
   void closure(double time);
+  void init(const core::State& s);
+  // One layer [t, t + width]: the enclosure of its states, mid-layer
+  // switches, and the closure at its end; returns the metric's least growth.
+  double layer(double t, double width);
+  // The earliest absolute time after t when a timed effect or a durative
+  // end becomes due in the relaxation (+inf: none).
+  double next_due(double t) const;
+  Discrete discrete() const;
+  void restore(const Discrete& d);
   void set_clocks(double time, double width);
   void rates(std::vector<Interval>& out);
   double metric_rate_lower_bound();
@@ -74,6 +110,9 @@ class TimeRelaxationHeuristic final : public Heuristic {
   std::vector<Interval> box_;
   std::vector<bool> can_true_, can_false_;
   std::vector<bool> started_;  // by DurativeId
+  std::vector<double> earliest_end_;  // by DurativeId: [EndsAfterDurations]
+  std::vector<bool> used_actions_, used_events_, used_starts_;  // [OneShotOnce]
+  std::vector<bool> once_actions_, once_events_, once_starts_;  // one-shot with constant numeric effects
   std::size_t next_timed_ = 0;
   std::vector<double> clock_origin_;  // value of each clock-like fluent at time 0
   std::vector<Interval> rate_;

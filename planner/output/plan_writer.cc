@@ -1,5 +1,6 @@
 #include "planner/output/plan_writer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <ostream>
@@ -8,25 +9,46 @@ namespace pddl::planner {
 
 std::vector<WrittenStep> schedule_for_val(const core::Task& task, const std::vector<PlanStep>& plan,
                                           double epsilon) {
-  std::vector<WrittenStep> out;
-  double instant = -1.0;
-  int k = 0;
   // Times are kept exactly as they will be printed, so that the plan the
   // planner checks is the plan a reader of its output gets.
   const double scale = std::pow(10.0, time_decimals(epsilon));
-  for (const PlanStep& p : plan) {
-    if (p.time != instant) {
-      instant = p.time;
-      k = p.after_events ? 1 : 0;
+  auto printed = [scale](double t) { return std::round(t * scale) / scale; };
+  std::vector<double> at(plan.size());
+  double instant = -1.0;
+  int k = 0;
+  for (std::size_t i = 0; i < plan.size(); ++i) {
+    if (plan[i].time != instant) {
+      instant = plan[i].time;
+      k = plan[i].after_events ? 1 : 0;
     }
+    at[i] = printed(instant + k * epsilon);
+    ++k;  // an END takes its place in the order too: steps after it follow it
+  }
+  std::vector<WrittenStep> out;
+  for (std::size_t i = 0; i < plan.size(); ++i) {
+    const PlanStep& p = plan[i];
+    if (p.snap.kind == core::Snap::Kind::END) continue;  // written as the start's duration
     WrittenStep w;
-    w.time = std::round((instant + k * epsilon) * scale) / scale;
-    w.instant = instant;
+    w.time = at[i];
+    w.instant = p.time;
     w.snap = p.snap;
     w.name = core::snap_name(task, p.snap);
-    if (p.snap.kind == core::Snap::Kind::START) w.duration = p.snap.duration;
+    if (p.snap.kind == core::Snap::Kind::START) {
+      // An open start lasts until its END (the first of its action after
+      // it), or its longest duration when none came [TwoDecisionDurations].
+      double duration = p.snap.duration;
+      if (p.snap.open) {
+        for (std::size_t j = i + 1; j < plan.size(); ++j) {
+          if (plan[j].snap.kind == core::Snap::Kind::END && plan[j].snap.index == p.snap.index) {
+            duration = printed(at[j] - at[i]);
+            break;
+          }
+        }
+        w.snap = core::Snap::start(core::DurativeId(p.snap.index), duration);
+      }
+      w.duration = duration;
+    }
     out.push_back(std::move(w));
-    ++k;
   }
   return out;
 }
@@ -55,7 +77,15 @@ core::ReplayResult fit_to_val(const core::Task& task, std::vector<WrittenStep>& 
   return r;
 }
 
-void write_plan(std::ostream& out, const std::vector<WrittenStep>& steps, int decimals) {
+std::optional<double> plan_end_after_waiting(const std::vector<WrittenStep>& steps, double goal_time, double epsilon) {
+  double last = 0.0;
+  for (const WrittenStep& w : steps) last = std::max(last, w.time + (w.duration ? *w.duration : 0.0));
+  if (goal_time <= last + epsilon / 2) return std::nullopt;
+  const double scale = std::pow(10.0, time_decimals(epsilon));
+  return std::round(goal_time * scale) / scale;
+}
+
+void write_plan(std::ostream& out, const std::vector<WrittenStep>& steps, int decimals, std::optional<double> end) {
   char buf[64];
   for (const WrittenStep& w : steps) {
     std::snprintf(buf, sizeof buf, "%.*f", decimals, w.time);
@@ -65,6 +95,10 @@ void write_plan(std::ostream& out, const std::vector<WrittenStep>& steps, int de
       out << " [" << buf << "]";
     }
     out << '\n';
+  }
+  if (end) {
+    std::snprintf(buf, sizeof buf, "%.*f", decimals, *end);
+    out << "; " << buf << ": @PlanEND\n";
   }
 }
 

@@ -47,7 +47,13 @@ core::ReplayResult fit_to_val(const core::Task& task, std::vector<WrittenStep>& 
                               const core::SimOptions& options, double epsilon, int max_moves,
                               double end_time = std::numeric_limits<double>::quiet_NaN());
 
-void write_plan(std::ostream& out, const std::vector<WrittenStep>& steps, int decimals);
+// `end`: the plan's declared end (`; t: @PlanEND`, plan_end_after_waiting).
+void write_plan(std::ostream& out, const std::vector<WrittenStep>& steps, int decimals,
+                std::optional<double> end = std::nullopt);
+
+// The time the goal is reached, when it comes after every happening of the
+// written plan (its last step, the ends of its durative actions); else none.
+std::optional<double> plan_end_after_waiting(const std::vector<WrittenStep>& steps, double goal_time, double epsilon);
 
 std::vector<core::ResolvedStep> to_resolved(const std::vector<WrittenStep>& steps);
 

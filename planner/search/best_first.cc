@@ -48,6 +48,14 @@ bool BestFirstSearch::goal_at_a_happening(StateId id) const {
   return node.ends_now;
 }
 
+// A goal state: the goal holds where the reading allows it, and no open
+// instance still runs (its end is a decision the plan must take).
+bool BestFirstSearch::is_goal(StateId id, const core::State& s) const {
+  for (const core::RunningAction& r : s.running)
+    if (r.open) return false;
+  return sim_.goal_holds(s) && goal_at_a_happening(id);
+}
+
 void BestFirstSearch::expand(StateId id, const core::State& s) {
   ++stats_.expanded;
   parent_g_ = space_.node(id).g;
@@ -74,7 +82,7 @@ SearchEngine::Step BestFirstSearch::step() {
     stats_.last_f = top.primary;
     space_.state(id, current_);
     space_.release(id);
-    if (sim_.goal_holds(current_) && goal_at_a_happening(id)) {
+    if (is_goal(id, current_)) {
       if (node.g < best_g_) {
         best_g_ = node.g;
         best_goal_ = id;

@@ -44,6 +44,7 @@ class BestFirstSearch final : public SearchEngine {
   void consider(std::int32_t parent, const Label& label, const core::State& s, bool ends_now);
   // Is record `id` reached by a happening VAL would see as the plan's last?
   bool goal_at_a_happening(StateId id) const;
+  bool is_goal(StateId id, const core::State& s) const;
   void expand(StateId id, const core::State& s);
 
   std::priority_queue<OpenEntry, std::vector<OpenEntry>, OpenCompare> open_;

@@ -26,16 +26,19 @@ struct SearchOptions {
   double time_limit = std::numeric_limits<double>::infinity();  // seconds of search
   std::size_t memory_limit_mb = 0;  // 0 = none
   double progress_interval = 5.0;   // seconds between progress lines
-  // VAL checks the goal at the plan's last happening, so by default a goal
-  // state counts only if the step into it was a snap (or a durative end
-  // falling on the tick): a goal that a process reaches while the plan just
-  // waits is not expressible in a VAL plan. true accepts such states too
-  // (ENHSP's @PlanEND reading); the plan then holds only with `validate
-  // --end-time`.
-  bool wait_for_goal = false;
+  // A goal that processes reach while the plan waits after its last step is
+  // a plan (ENHSP's @PlanEND reading); the written plan then declares its
+  // end in a comment (`; t: @PlanEND`) that `validate` reads. false
+  // (--goal-at-last-step): a goal state counts only at a happening, as VAL
+  // checks it: the step into it was a snap, or a durative end on the tick.
+  bool wait_for_goal = true;
   // Keep only a 64-bit signature of each stored state's key (state_registry.h):
   // less memory, and a reported chance of wrongly pruning a state.
   bool hash_compaction = false;
+  // Instances of one ground durative action that may run at once (successors.h).
+  int self_overlap = 1;
+  // Skip ticks where waiting is the only choice (successors.h).
+  bool jump = true;
   std::function<void(const std::string&)> progress;  // nullptr = quiet
 };
 

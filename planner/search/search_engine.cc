@@ -29,7 +29,8 @@ std::size_t current_rss_kb() {
 SearchEngine::SearchEngine(const core::Task& task, core::Simulator& sim, const TaskFacts& facts,
                            Heuristic& heuristic, const SearchOptions& options)
     : task_(task), sim_(sim), facts_(facts), heuristic_(heuristic), options_(options),
-      space_(task, facts, options), successors_(task, sim, options.dt, options.horizon) {}
+      space_(task, facts, options),
+      successors_(task, sim, SuccessorOptions{options.dt, options.horizon, options.self_overlap, options.jump, nullptr}) {}
 
 double SearchEngine::path_metric(const core::State& s) const {
   if (!task_.metric) return s.time;

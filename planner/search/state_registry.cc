@@ -44,6 +44,34 @@ StateRegistry::StateRegistry(const core::Task& task, const VariableRoles& roles,
   }
   atom_words_ = (task.atom_names.size() + 63) / 64;
   slots_.assign(1024, -1);
+  for (const core::DurativeAction& d : task.durative_actions) {
+    bool reads = false;
+    auto expr = [&](const core::NumExpr& e) {
+      for (const core::Instr& in : e.code) reads = reads || in.op == core::Op::DURATION;
+    };
+    auto cond = [&](const core::Condition& c, auto&& self) -> void {
+      if (c.kind == core::Condition::Kind::COMPARE) {
+        expr(c.comparison.lhs);
+        expr(c.comparison.rhs);
+      }
+      for (const core::Condition& k : c.kids) self(k, self);
+    };
+    cond(d.at_end, cond);
+    for (const core::EffectSet& e : d.end_effects) {
+      cond(e.condition, cond);
+      for (const core::NumericEffect& n : e.numeric) expr(n.value);
+    }
+    end_reads_duration_.push_back(reads);
+  }
+}
+
+// An open instance with no longest duration, past its least one, whose end
+// does not read ?duration: when it started changes nothing to come, so the
+// key leaves its start out (the tail keeps it, for an exact state).
+bool StateRegistry::aged(const core::RunningAction& r, double now) const {
+  if (!r.open || !std::isinf(r.duration) || end_reads_duration_[r.action.index()]) return false;
+  const double elapsed = now - r.start;
+  return r.min_open ? elapsed > r.min_duration : elapsed >= r.min_duration;
 }
 
 void StateRegistry::pack(const core::State& s) {
@@ -58,10 +86,19 @@ void StateRegistry::pack(const core::State& s) {
   for (std::size_t i = 0; i < s.atoms.size(); ++i) {
     if (s.atoms[i]) scratch_[base + i / 64] |= std::uint64_t{1} << (i % 64);
   }
+  aged_starts_.clear();
   for (const core::RunningAction& r : s.running) {
-    scratch_.push_back(static_cast<std::uint64_t>(r.action.value()));
-    scratch_.push_back(canonical_bits(r.start));
+    const bool old = aged(r, s.time);
+    scratch_.push_back(static_cast<std::uint64_t>(static_cast<std::uint32_t>(r.action.value())) |
+                       (std::uint64_t{r.open} << 32) | (std::uint64_t{r.min_open} << 33) |
+                       (std::uint64_t{r.max_open} << 34) | (std::uint64_t{old} << 35));
+    if (old) {
+      aged_starts_.push_back(r.start);
+    } else {
+      scratch_.push_back(canonical_bits(r.start));
+    }
     scratch_.push_back(canonical_bits(r.duration));
+    if (r.open) scratch_.push_back(canonical_bits(r.min_duration));
   }
   for (core::EventId e : s.fired_now) scratch_.push_back(static_cast<std::uint64_t>(e.value()));
   for (std::int32_t x : key_vars_) {
@@ -78,6 +115,7 @@ void StateRegistry::pack(const core::State& s) {
   for (std::int32_t x : tail_vars_) {
     scratch_.push_back(canonical_bits(s.values[static_cast<std::size_t>(x)]));
   }
+  for (double start : aged_starts_) scratch_.push_back(canonical_bits(start));
   scratch_hash_ = XXH3_64bits(scratch_.data(), scratch_key_words_ * sizeof(std::uint64_t));
 }
 
@@ -169,11 +207,19 @@ void StateRegistry::unpack_from(const std::uint64_t* w, std::size_t key_words, c
   for (std::size_t i = 0; i < natoms; ++i) out.atoms[i] = (w[pos + i / 64] >> (i % 64)) & 1U;
   pos += atom_words_;
   out.running.resize(nrunning);
+  // Aged starts (aged()) sit after the tail fluents, in order.
+  std::size_t aged_at = key_words + tail_first_ + tail_vars_.size();
   for (std::size_t k = 0; k < nrunning; ++k) {
-    out.running[k].action = core::DurativeId(static_cast<std::int32_t>(w[pos]));
-    out.running[k].start = from_bits(w[pos + 1]);
-    out.running[k].duration = from_bits(w[pos + 2]);
-    pos += 3;
+    core::RunningAction& r = out.running[k];
+    r.action = core::DurativeId(static_cast<std::int32_t>(w[pos] & 0xffffffffULL));
+    r.open = (w[pos] >> 32) & 1U;
+    r.min_open = (w[pos] >> 33) & 1U;
+    r.max_open = (w[pos] >> 34) & 1U;
+    const bool old = (w[pos] >> 35) & 1U;
+    ++pos;
+    r.start = from_bits(old ? w[aged_at++] : w[pos++]);
+    r.duration = from_bits(w[pos++]);
+    r.min_duration = r.open ? from_bits(w[pos++]) : 0.0;
   }
   out.fired_now.resize(nfired);
   for (std::size_t k = 0; k < nfired; ++k) {

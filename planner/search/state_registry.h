@@ -8,7 +8,11 @@
 // the --precision grid). The tail holds the exact values of every fluent the
 // key does not hold exactly (metric accumulators, dominance fluents, and with
 // a grid the KEY fluents too), so that a stored state unpacks to exactly the
-// state that was simulated.
+// state that was simulated. An open durative instance that can end at any
+// time from now on, never has to, and whose end does not read ?duration
+// (the solar rover's useBattery, `>= ?duration 0`) has no start time in the
+// key: when it started changes nothing to come [AgedOpenInstances]; the tail
+// keeps the start.
 //
 // Records with equal keys are chained, so that the search can compare their
 // dominance fluents and path costs; the registry itself knows nothing of
@@ -90,6 +94,7 @@ class StateRegistry {
   };
 
   bool key_equal(const Record& r, std::span<const std::uint64_t> key) const;
+  bool aged(const core::RunningAction& r, double now) const;
   void unpack_from(const std::uint64_t* w, std::size_t key_words, core::State& out) const;
   std::size_t slot_of(std::uint64_t hash, std::span<const std::uint64_t> key) const;
   void grow();
@@ -109,6 +114,8 @@ class StateRegistry {
   std::vector<Record> records_;
   std::vector<std::int32_t> slots_;  // open addressing: head record of each key, -1 = empty
 
+  std::vector<bool> end_reads_duration_;  // by DurativeId
+  std::vector<double> aged_starts_;        // scratch of pack()
   std::vector<std::uint64_t> scratch_;
   std::uint32_t scratch_key_words_ = 0;
   std::uint64_t scratch_hash_ = 0;
