@@ -100,6 +100,7 @@ std::optional<SearchResult> search_round(const core::Task& task, const TaskFacts
                                          std::ostream& err) {
   core::SimOptions sim_options;
   sim_options.ordering = core::Ordering::SEQUENTIAL;
+  sim_options.val_happenings = so.val_happenings;
   // Looser than the validator's error control (core/task/tolerance.h).
   sim_options.integration.rtol = core::tol::kPlannerAdaptiveRtol;
   sim_options.integration.atol = core::tol::kPlannerAdaptiveRtol;
@@ -207,12 +208,24 @@ int plan(const core::Task& task, const TaskFacts& facts, const RunOptions& opt, 
       json["rounds"].push_back(jr);
       return report_failure(err, *r, so);
     }
-    std::vector<WrittenStep> steps = schedule_for_val(task, r->plan, opt.epsilon);
+    std::vector<WrittenStep> steps = schedule_for_val(task, r->plan, opt.epsilon, so.val_happenings);
     double end = r->end_time;
     const bool valid = opt.no_validate || check_plan(task, opt, so, end, steps, jr, err);
+    if (!valid && !so.val_happenings) {
+      // Spreading same-instant steps for VAL changed what the search
+      // verified: search again with each instant's steps one VAL happening,
+      // written at one time [ValHappenings].
+      json["rounds"].push_back(jr);
+      so.val_happenings = true;
+      --round;
+      err << "[check] searching again with each instant's steps one VAL happening (no two interfering), "
+             "so that the written plan needs no spreading\n";
+      continue;
+    }
     if (!valid && round < opt.refine) {
       json["rounds"].push_back(jr);
       so.dt /= 2;
+      so.val_happenings = false;
       err << "[refine] searching again with dt " << so.dt << " s\n";
       continue;
     }

@@ -43,6 +43,17 @@ std::optional<std::vector<ResolvedStep>> resolve_plan(const Task& task,
   return out;
 }
 
+int plan_time_decimals(double epsilon) {
+  int d = 3;
+  while (d < 9 && std::fabs(epsilon * std::pow(10.0, d) - std::round(epsilon * std::pow(10.0, d))) > 1e-6) ++d;
+  return d;
+}
+
+double printed_time(double t, double epsilon) {
+  const double scale = std::pow(10.0, plan_time_decimals(epsilon));
+  return std::round(t * scale) / scale;
+}
+
 const std::string& snap_name(const Task& task, const Snap& snap) {
   if (snap.kind != Snap::Kind::ACTION) return task.durative_actions[static_cast<std::size_t>(snap.index)].name;
   return task.actions[static_cast<std::size_t>(snap.index)].name;

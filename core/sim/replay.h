@@ -41,6 +41,12 @@ std::optional<std::vector<ResolvedStep>> resolve_plan(const Task& task,
                                                       std::string& error,
                                                       std::size_t& failed_index);
 
+// Decimal places that show times spaced by `epsilon` exactly (at least 3),
+// and a time rounded to them: what a plan file written with that spacing
+// says, and so what reading it back gives.
+int plan_time_decimals(double epsilon);
+double printed_time(double t, double epsilon);
+
 // The ground name of a snap's operator.
 const std::string& snap_name(const Task& task, const Snap& snap);
 

@@ -77,6 +77,8 @@ struct Simulator::Impl {
   Part make_part(const Snap& snap, const State& s) const;
   DurationBounds duration_bounds(const DurativeAction& d, const State& s) const;
   Outcome check_duration(const State& s, const Part& p) const;
+  const Footprint& footprint_of(std::uint32_t snap_code) const;
+  Outcome check_one_happening(const State& s, const Part& p) const;
   void trace_happening(Subject subject, std::int32_t index, const State& s) const;
   void set_time(State& s, double t) const;
 

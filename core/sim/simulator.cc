@@ -31,8 +31,51 @@ Simulator::Impl::Impl(const Task& t, const SimOptions& o, SimStats& st, TraceSin
 }
 
 void Simulator::Impl::set_time(State& s, double t) const {
-  if (t != s.time) s.fired_now.clear();
+  if (t != s.time) {
+    s.fired_now.clear();
+    s.snapped_now.clear();
+    s.fired_before_snaps = 0;
+  }
   s.time = t;
+}
+
+namespace {
+std::uint32_t snap_code(const Snap& sn) {
+  return (static_cast<std::uint32_t>(sn.kind) << 30) | static_cast<std::uint32_t>(sn.index);
+}
+}  // namespace
+
+const Footprint& Simulator::Impl::footprint_of(std::uint32_t code) const {
+  const std::size_t i = code & 0x3fffffffU;
+  switch (static_cast<Snap::Kind>(code >> 30)) {
+    case Snap::Kind::ACTION: return action_fp[i];
+    case Snap::Kind::START: return start_fp[i];
+    case Snap::Kind::END: return end_fp[i];
+  }
+  return action_fp[i];
+}
+
+// [ValHappenings] Could VAL apply `p` together with the snaps already
+// applied at this instant?
+Outcome Simulator::Impl::check_one_happening(const State& s, const Part& p) const {
+  if (s.snapped_now.empty()) return {};
+  if (s.fired_now.size() > s.fired_before_snaps) {
+    Outcome o = failure(Violation::MUTEX, p.subject, p.index, s.time);
+    o.other_subject = Subject::EVENT;
+    o.other = s.fired_now.back().value();
+    return o;
+  }
+  for (std::uint32_t code : s.snapped_now) {
+    if (!interferes(*p.footprint, footprint_of(code))) continue;
+    Outcome o = failure(Violation::MUTEX, p.subject, p.index, s.time);
+    const auto kind = static_cast<Snap::Kind>(code >> 30);
+    o.other_subject = kind == Snap::Kind::ACTION  ? Subject::ACTION
+                      : kind == Snap::Kind::START ? Subject::DURATIVE_START
+                                                  : Subject::DURATIVE_END;
+    o.other = static_cast<std::int32_t>(code & 0x3fffffffU);
+    return o;
+  }
+  return {};
 }
 
 Outcome Simulator::Impl::failure(Violation v, Subject subject, std::int32_t index,
@@ -390,6 +433,11 @@ Outcome Simulator::Impl::happening(State& s, std::span<const Snap> snaps) {
     for (const Snap& sn : snaps) {
       const Part p = make_part(sn, s);
       if (Outcome o = check_part(s, p); !o.ok()) return o;
+      if (options.val_happenings) {
+        if (Outcome o = check_one_happening(s, p); !o.ok()) return o;
+        if (s.snapped_now.empty()) s.fired_before_snaps = static_cast<std::uint32_t>(s.fired_now.size());
+        s.snapped_now.push_back(snap_code(sn));
+      }
       apply_parts(s, std::span<const Part>(&p, 1));
       if (Outcome o = cascade(s); !o.ok()) return o;
     }

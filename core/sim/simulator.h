@@ -69,6 +69,11 @@ struct SimOptions {
   bool check_event_falsifies = true;   // [EventFalsifiesOwnPrecondition]
   bool check_initial_events = true;    // [NoEventEnabledInitially]
   bool check_mutex = true;             // [MutexSnaps], VAL mode only
+  // SEQUENTIAL mode: the snaps applied one by one at an instant must be
+  // ones VAL could apply together as one happening [ValHappenings]: none
+  // interferes with an earlier one ([MutexSnaps]), and none comes after
+  // events that an earlier one's cascade fired. A violation is MUTEX.
+  bool val_happenings = false;
   int max_cascade_rounds = 1000;       // [EventCascadeFixpoint]
   // Trace samples during time passing, every trace_step seconds of absolute
   // time (0 = only at the ends of advance() and at happenings).

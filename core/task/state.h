@@ -47,6 +47,11 @@ struct State {
   // Events that fired at `time` (an event may fire at most once per
   // instant); cleared as soon as time moves on.
   std::vector<EventId> fired_now;
+  // With SimOptions::val_happenings only: the plan snaps applied at `time`
+  // (kind << 30 | index), and how many events had fired at `time` before
+  // the first of them; cleared as soon as time moves on [ValHappenings].
+  std::vector<std::uint32_t> snapped_now;
+  std::uint32_t fired_before_snaps = 0;
 
   bool operator==(const State&) const = default;
 };

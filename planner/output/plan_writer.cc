@@ -8,7 +8,7 @@
 namespace pddl::planner {
 
 std::vector<WrittenStep> schedule_for_val(const core::Task& task, const std::vector<PlanStep>& plan,
-                                          double epsilon) {
+                                          double epsilon, bool one_happening) {
   // Times are kept exactly as they will be printed, so that the plan the
   // planner checks is the plan a reader of its output gets.
   const double scale = std::pow(10.0, time_decimals(epsilon));
@@ -22,7 +22,7 @@ std::vector<WrittenStep> schedule_for_val(const core::Task& task, const std::vec
       k = plan[i].after_events ? 1 : 0;
     }
     at[i] = printed(instant + k * epsilon);
-    ++k;  // an END takes its place in the order too: steps after it follow it
+    if (!one_happening) ++k;  // an END takes its place in the order too: steps after it follow it
   }
   std::vector<WrittenStep> out;
   for (std::size_t i = 0; i < plan.size(); ++i) {
@@ -53,11 +53,7 @@ std::vector<WrittenStep> schedule_for_val(const core::Task& task, const std::vec
   return out;
 }
 
-int time_decimals(double epsilon) {
-  int d = 3;
-  while (d < 9 && std::fabs(epsilon * std::pow(10.0, d) - std::round(epsilon * std::pow(10.0, d))) > 1e-6) ++d;
-  return d;
-}
+int time_decimals(double epsilon) { return core::plan_time_decimals(epsilon); }
 
 core::ReplayResult fit_to_val(const core::Task& task, std::vector<WrittenStep>& steps,
                               const core::SimOptions& options, double epsilon, int max_moves,

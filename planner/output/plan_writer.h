@@ -30,8 +30,11 @@ struct WrittenStep {
   std::optional<double> duration;
 };
 
+// `one_happening`: the search made each instant's snaps one VAL happening
+// ([ValHappenings]): they share one time (an epsilon after the tick when
+// events fired there before them) instead of being spread.
 std::vector<WrittenStep> schedule_for_val(const core::Task& task, const std::vector<PlanStep>& plan,
-                                          double epsilon);
+                                          double epsilon, bool one_happening = false);
 
 // Decimal places that show epsilon-spaced times exactly (at least 3).
 int time_decimals(double epsilon);

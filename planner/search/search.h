@@ -39,6 +39,10 @@ struct SearchOptions {
   int self_overlap = 1;
   // Skip ticks where waiting is the only choice (successors.h).
   bool jump = true;
+  // The snaps of one instant must form one VAL happening (no two interfere,
+  // none after events that an earlier one triggered), so that the written
+  // plan gives them one time [ValHappenings] (core/sim/simulator.h).
+  bool val_happenings = false;
   std::function<void(const std::string&)> progress;  // nullptr = quiet
 };
 

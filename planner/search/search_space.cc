@@ -80,7 +80,7 @@ void SearchSpace::extract(StateId goal, const core::State& goal_state, double me
     if (node.label.kind != Label::Kind::SNAP) continue;
     const NodeInfo& pnode = nodes_[static_cast<std::size_t>(path[i - 1])];
     const bool first_at_instant = pnode.label.kind != Label::Kind::SNAP;
-    result.plan.push_back({pnode.time, node.label.snap, first_at_instant && pnode.fired_now});
+    result.plan.push_back({node.label.at, node.label.snap, first_at_instant && pnode.fired_now});
   }
   result.end_time = goal_state.time;
   result.cost = nodes_[goal.index()].g;

@@ -80,7 +80,8 @@ void StateRegistry::pack(const core::State& s) {
   scratch_.push_back(shift ? 0 : canonical_bits(s.time));
   scratch_.push_back(static_cast<std::uint64_t>(s.next_timed_effect) |
                      (static_cast<std::uint64_t>(s.running.size()) << 32));
-  scratch_.push_back(s.fired_now.size());
+  scratch_.push_back(s.fired_now.size() | (std::uint64_t{s.snapped_now.size()} << 20) |
+                     (std::uint64_t{s.fired_before_snaps} << 40));
   std::size_t base = scratch_.size();
   scratch_.resize(base + atom_words_, 0);
   for (std::size_t i = 0; i < s.atoms.size(); ++i) {
@@ -101,6 +102,8 @@ void StateRegistry::pack(const core::State& s) {
     if (r.open) scratch_.push_back(canonical_bits(r.min_duration));
   }
   for (core::EventId e : s.fired_now) scratch_.push_back(static_cast<std::uint64_t>(e.value()));
+  // [ValHappenings] only: what this instant's happening holds so far.
+  for (std::uint32_t c : s.snapped_now) scratch_.push_back(c);
   for (std::int32_t x : key_vars_) {
     double v = s.values[static_cast<std::size_t>(x)];
     if (shift && shift_rate_[static_cast<std::size_t>(x)] != 0.0) v -= shift_rate_[static_cast<std::size_t>(x)] * s.time;
@@ -200,7 +203,9 @@ void StateRegistry::unpack_from(const std::uint64_t* w, std::size_t key_words, c
   out.time = from_bits(w[tail_first_ ? key_words : 0]);
   out.next_timed_effect = static_cast<std::uint32_t>(w[1] & 0xffffffffULL);
   std::size_t nrunning = w[1] >> 32;
-  std::size_t nfired = w[2];
+  std::size_t nfired = w[2] & 0xfffffULL;
+  const std::size_t nsnapped = (w[2] >> 20) & 0xfffffULL;
+  out.fired_before_snaps = static_cast<std::uint32_t>(w[2] >> 40);
   std::size_t pos = 3;
   std::size_t natoms = task_.atom_names.size();
   out.atoms.resize(natoms);
@@ -225,6 +230,8 @@ void StateRegistry::unpack_from(const std::uint64_t* w, std::size_t key_words, c
   for (std::size_t k = 0; k < nfired; ++k) {
     out.fired_now[k] = core::EventId(static_cast<std::int32_t>(w[pos++]));
   }
+  out.snapped_now.resize(nsnapped);
+  for (std::size_t k = 0; k < nsnapped; ++k) out.snapped_now[k] = static_cast<std::uint32_t>(w[pos++]);
   out.values.resize(task_.numvar_names.size());
   std::size_t key_base = pos;
   std::size_t tail_base = key_words + tail_first_;

@@ -200,6 +200,7 @@ void SuccessorGenerator::generate(const core::State& s, PruneCounter& prunes,
       continue;
     }
     label.snap = snap;
+    label.at = s.time;
     // An open start's label keeps its longest duration, the end it gets
     // when no END snap comes first (the written plan needs it).
     if (snap.kind == core::Snap::Kind::START && snap.open) label.snap.duration = scratch_.running.back().duration;

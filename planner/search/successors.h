@@ -42,6 +42,7 @@ struct Label {
   enum class Kind : std::uint8_t { NONE, WAIT, SNAP };
   Kind kind = Kind::NONE;
   core::Snap snap;  // SNAP only
+  double at = 0.0;  // SNAP: when it applied (the plan step's time)
 };
 
 // Why candidate successors were not successors, by (violation, subject,
