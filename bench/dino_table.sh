@@ -45,12 +45,14 @@ val_verdict() {  # val_verdict DOMAIN PROBLEM PLAN
   local text
   text=$(timeout 60 "$val" "$1" "$2" "$3" 2>&1)
   if grep -q "Plan valid" <<<"$text"; then echo ok
+  elif grep -q "not handled" <<<"$text"; then echo cannot-handle
   elif grep -q "Problem in domain definition\|Bad plan description\|Errors:" <<<"$text"; then echo cannot-read
   elif grep -q "Plan failed\|Goal not satisfied\|Plan invalid" <<<"$text"; then echo rejects
   else echo "?"; fi
 }
 
-printf '%-22s %-28s %-8s %8s %9s %10s %-7s %-11s\n' series problem status time_s expanded cost ours VAL
+printf '%-22s %-28s %-8s %8s %8s %-7s %9s %10s %-7s %-11s\n' series problem status time_s first_s optimal \
+  expanded cost ours VAL
 summary=()
 for e in "${series[@]}"; do
   read -r name folder dom glob dino_cov dino_times <<<"$e"
@@ -70,18 +72,23 @@ for e in "${series[@]}"; do
     t1=$(date +%s.%N)
     secs=$(awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.2f", b - a }')
     exp=$(jq -r '(.rounds | last | .expanded) // "-"' "$base.json" 2>/dev/null || echo -)
+    first=$(jq -r '(.rounds | last | .first_plan_seconds) // "-"' "$base.json" 2>/dev/null || echo -)
+    [ "$first" != - ] && first=$(printf '%.2f' "$first")
+    opt=$(jq -r '(.rounds | last | .optimal) // "-"' "$base.json" 2>/dev/null || echo -)
     cost=$(jq -r '(.rounds | last | .cost) // "-"' "$base.json" 2>/dev/null || echo -)
     ours=- theirs=-
     if [ $rc -eq 0 ] && [ -s "$base.plan" ]; then
       solved=$((solved + 1))
-      times+=("$secs")
+      # Time to the first plan (the anytime search's greedy plan, else the
+      # whole run): what DiNo's table reports is the time to its plan.
+      if [ "$first" != - ]; then times+=("$first"); else times+=("$secs"); fi
       "$validate" "$dir/$dom" "$p" "$base.plan" >"$base.val" 2>&1 && ours=valid || ours=INVALID
       [ "$ours" = valid ] && valid=$((valid + 1))
       theirs=$(val_verdict "$dir/$dom" "$p" "$base.plan")
       [ "$theirs" = ok ] && val_ok=$((val_ok + 1))
     fi
-    printf '%-22s %-28s %-8s %8s %9s %10s %-7s %-11s\n' "$name" "$(basename "$p")" "$(status_name $rc)" \
-      "$secs" "$exp" "$cost" "$ours" "$theirs"
+    printf '%-22s %-28s %-8s %8s %8s %-7s %9s %10s %-7s %-11s\n' "$name" "$(basename "$p")" "$(status_name $rc)" \
+      "$secs" "$first" "$opt" "$exp" "$cost" "$ours" "$theirs"
   done
   range=-
   if [ ${#times[@]} -gt 0 ]; then
@@ -94,5 +101,6 @@ echo
 printf '%-22s %7s %7s %12s %7s %9s %14s\n' series solved valid ours_s VAL_ok DiNo DiNo_s
 printf '%s\n' "${summary[@]}"
 echo
-echo "time: wall clock of the whole planner run (parse, ground, search, check), limit ${limit} s"
+echo "time_s: wall clock of the whole planner run (parse, ground, search to the proven optimum or the limit, check);"
+echo "first_s: search time to the first plan (anytime); ours_s ranges over first_s (else time_s); limit ${limit} s"
 echo "plans, JSON statistics and logs: $out"

@@ -22,8 +22,10 @@ int main(int argc, char** argv) {
   app.add_flag("--strict", opt.strict, "tolerated untidy input becomes an error");
   app.add_option("--delta", opt.search.dt, "planning time step dt in seconds")->check(CLI::PositiveNumber);
   app.add_option("--horizon", opt.search.horizon, "no plan may go past this time (s)")->check(CLI::PositiveNumber);
-  app.add_option("--heuristic", opt.heuristic, "auto (default) | blind | trr | progress (admissible) | goal-count (satisficing)");
-  app.add_flag("--satisficing", opt.satisficing, "greedy best-first search: fast, not optimal");
+  app.add_option("--heuristic", opt.heuristic, "auto (default) | blind | trr | progress (admissible) | goal-count (inadmissible)");
+  app.add_flag("--satisficing", opt.satisficing, "greedy best-first search only: fast, not optimal");
+  app.add_flag("--optimal", opt.optimal, "A* only, no greedy first plan (default: anytime, A* with a greedy first plan "
+                                         "when A* takes more than a second)");
   app.add_option("--precision", opt.search.precision,
                  "merge states whose fluents agree on this grid (approximate; 0 = exact)")->check(CLI::NonNegativeNumber);
   app.add_flag("--no-dominance", opt.no_dominance, "compare every fluent exactly in duplicate detection");

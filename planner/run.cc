@@ -22,7 +22,11 @@ namespace {
 
 void print_statistics(std::ostream& err, const SearchResult& r, double dt) {
   const SearchStatistics& s = r.stats;
-  err << "[search] dt " << dt << " s: " << to_string(r.status) << (r.optimal ? " (optimal)" : "")
+  err << "[search] dt " << dt << " s: " << to_string(r.status) << (r.optimal ? " (optimal)" : "");
+  if (r.status == SearchStatus::SOLVED && !r.optimal && !std::isnan(r.lower_bound)) {
+    err << " (not proven optimal: cost " << r.cost << ", the optimum is at least " << r.lower_bound << ")";
+  }
+  err
       << "; expanded " << s.expanded << ", generated " << s.generated << ", stored "
       << s.stored_states << ", dominated " << s.dominated << ", dead ends " << s.dead_ends << "\n";
   err << "[search] " << s.search_seconds << " s, peak memory " << s.peak_rss_kb / 1024 << " MB, "
@@ -54,6 +58,9 @@ nlohmann::json statistics_json(const SearchResult& r) {
     j["cost"] = r.cost;
     j["metric"] = r.metric;
     j["end_time"] = r.end_time;
+    if (!std::isnan(r.lower_bound)) j["lower_bound"] = r.lower_bound;
+    if (!std::isnan(s.first_plan_cost)) j["first_plan_cost"] = s.first_plan_cost;
+    if (!std::isnan(s.first_plan_seconds)) j["first_plan_seconds"] = s.first_plan_seconds;
   }
   nlohmann::json reasons = nlohmann::json::array();
   for (const auto& [count, why] : s.prune_reasons) reasons.push_back({{"count", count}, {"reason", why}});
@@ -113,7 +120,8 @@ std::optional<SearchResult> search_round(const core::Task& task, const TaskFacts
   }
   if (!opt.quiet) {
     err << "[search] minimising " << minimised(task) << "\n";
-    err << "[search] " << (opt.satisficing ? "greedy best-first" : "A*") << " with " << h->name() << ", dt "
+    const char* mode = opt.satisficing ? "greedy best-first" : opt.optimal ? "A*" : "anytime (A*, greedy first plan if A* takes long)";
+    err << "[search] " << mode << " with " << h->name() << ", dt "
         << so.dt << " s, horizon " << so.horizon << " s; metric increments "
         << (facts.metric_nonnegative ? "proven non-negative" : "not proven non-negative, checked on every transition")
         << "\n";
@@ -197,9 +205,9 @@ void write_outputs(const core::Task& task, const TaskFacts& facts, const RunOpti
 int plan(const core::Task& task, const TaskFacts& facts, const RunOptions& opt, nlohmann::json& json,
          std::ostream& out, std::ostream& err) {
   SearchOptions so = opt.search;
-  so.mode = opt.satisficing ? SearchMode::SATISFICING : SearchMode::OPTIMAL;
+  so.mode = opt.satisficing ? SearchMode::SATISFICING : opt.optimal ? SearchMode::OPTIMAL : SearchMode::ANYTIME;
   if (!opt.quiet) so.progress = [&err](const std::string& line) { err << line << '\n'; };
-  const std::string hname = !opt.heuristic.empty() ? opt.heuristic : (opt.satisficing ? "goal-count" : "auto");
+  const std::string hname = !opt.heuristic.empty() ? opt.heuristic : "auto";
   for (int round = 0; round <= opt.refine; ++round) {
     nlohmann::json jr;
     std::optional<SearchResult> r = search_round(task, facts, opt, so, hname, jr, err);

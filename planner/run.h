@@ -18,6 +18,7 @@ struct RunOptions {
   SearchOptions search;
   std::string heuristic;  // empty = trr (optimal) or goal-count (satisficing)
   bool satisficing = false;
+  bool optimal = false;  // A* only, no greedy first plan
   bool no_dominance = false;
   std::string plan_out, json_out;
   double epsilon = 0.001;

@@ -6,6 +6,7 @@ add_library(pddl_planner_search
   search_space.cc
   search_engine.cc
   best_first.cc
+  anytime.cc
   search.cc
 )
 target_include_directories(pddl_planner_search PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${XXHASH_INCLUDE_DIR})

@@ -33,10 +33,13 @@ void BestFirstSearch::consider(std::int32_t parent, const Label& label, const co
       return;
     }
   }
+  if (!greedy() && !negative_ && g + h >= upper_bound_ - 1e-9) {  // cannot beat the known plan
+    ++stats_.dead_ends;
+    return;
+  }
   NodeInfo info{g, h, s.time, parent, label, false, false, !s.fired_now.empty(), ends_now};
   const StateId id = space_.add(s, info);
-  const bool greedy = options_.mode == SearchMode::SATISFICING;
-  open_.push({greedy ? h : g + h, greedy ? g : h, seq_++, id.value()});
+  open_.push({greedy() ? h : g + h, greedy() ? g : h, seq_++, id.value()});
 }
 
 // The root, a snap, or time passing that ends a durative action exactly
@@ -70,6 +73,7 @@ void BestFirstSearch::expand(StateId id, const core::State& s) {
 SearchEngine::Step BestFirstSearch::step() {
   while (!open_.empty()) {
     const OpenEntry top = open_.top();
+    if (!greedy() && !negative_ && top.primary >= upper_bound_ - 1e-9) return Step::DONE;  // the known plan is optimal
     open_.pop();
     const StateId id(top.id);
     NodeInfo& node = space_.node(id);

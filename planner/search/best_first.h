@@ -19,6 +19,13 @@ class BestFirstSearch final : public SearchEngine {
  public:
   using SearchEngine::SearchEngine;
 
+  // A* only: a plan of this cost is known (anytime.h). States with f at or
+  // above it are not kept, and the search is over once the least f open
+  // reaches it: then nothing cheaper exists.
+  void set_upper_bound(double cost) { upper_bound_ = cost; }
+  double open_bound() const override { return open_.empty() ? stats_.last_f : open_.top().primary; }
+  bool found() const { return best_goal_.valid(); }
+
  private:
   struct OpenEntry {
     double primary;    // f for A*, h for greedy best-first
@@ -44,6 +51,7 @@ class BestFirstSearch final : public SearchEngine {
   void consider(std::int32_t parent, const Label& label, const core::State& s, bool ends_now);
   // Is record `id` reached by a happening VAL would see as the plan's last?
   bool goal_at_a_happening(StateId id) const;
+  bool greedy() const { return options_.mode == SearchMode::SATISFICING; }
   bool is_goal(StateId id, const core::State& s) const;
   void expand(StateId id, const core::State& s);
 
@@ -55,6 +63,7 @@ class BestFirstSearch final : public SearchEngine {
   StateId best_goal_;
   core::State best_goal_state_;
   double best_g_ = std::numeric_limits<double>::infinity();
+  double upper_bound_ = std::numeric_limits<double>::infinity();
   core::State current_;
 };
 

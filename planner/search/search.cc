@@ -1,5 +1,6 @@
 #include "planner/search/search.h"
 
+#include "planner/search/anytime.h"
 #include "planner/search/best_first.h"
 
 namespace pddl::planner {
@@ -17,6 +18,7 @@ const char* to_string(SearchStatus s) {
 
 SearchResult search(const core::Task& task, core::Simulator& sim, const TaskFacts& facts, Heuristic& heuristic,
                     const SearchOptions& options) {
+  if (options.mode == SearchMode::ANYTIME) return anytime_search(task, sim, facts, heuristic, options);
   BestFirstSearch engine(task, sim, facts, heuristic, options);
   return engine.run();
 }

@@ -16,7 +16,9 @@
 
 namespace pddl::planner {
 
-enum class SearchMode : std::uint8_t { OPTIMAL, SATISFICING };
+// OPTIMAL: A*. SATISFICING: greedy best-first. ANYTIME: A*, with a greedy
+// first plan when A* takes a while (anytime.h).
+enum class SearchMode : std::uint8_t { OPTIMAL, SATISFICING, ANYTIME };
 
 struct SearchOptions {
   SearchMode mode = SearchMode::OPTIMAL;
@@ -26,6 +28,9 @@ struct SearchOptions {
   double time_limit = std::numeric_limits<double>::infinity();  // seconds of search
   std::size_t memory_limit_mb = 0;  // 0 = none
   double progress_interval = 5.0;   // seconds between progress lines
+  // ANYTIME: seconds of A* before greedy search looks for a first plan
+  // (at most a tenth of the time limit).
+  double greedy_after = 1.0;
   // A goal that processes reach while the plan waits after its last step is
   // a plan (ENHSP's @PlanEND reading); the written plan then declares its
   // end in a comment (`; t: @PlanEND`) that `validate` reads. false
@@ -74,6 +79,8 @@ struct SearchStatistics {
   std::size_t peak_rss_kb = 0;
   std::size_t registry_bytes = 0;
   double last_f = 0.0;
+  double first_plan_cost = std::numeric_limits<double>::quiet_NaN();  // ANYTIME: the first plan's cost
+  double first_plan_seconds = std::numeric_limits<double>::quiet_NaN();  // and when it was found
   std::vector<std::pair<std::int64_t, std::string>> prune_reasons;
   // Time-shift dominance (time_shift.h): on, or why it is off.
   double omission_probability = 0.0;  // hash compaction's collision bound
@@ -88,6 +95,9 @@ struct SearchResult {
   double metric = std::numeric_limits<double>::quiet_NaN();  // metric value at the goal
   double end_time = 0.0;
   bool optimal = false;           // proven optimal on the discretised model
+  // A lower bound on the optimum (ANYTIME stopped by a limit: the least f
+  // open); NaN when not known. cost - lower_bound is the proven gap.
+  double lower_bound = std::numeric_limits<double>::quiet_NaN();
   bool negative_increments = false;
   std::string initial_violation;  // INITIAL_STATE_INVALID: why
   SearchStatistics stats;

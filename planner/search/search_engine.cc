@@ -69,18 +69,30 @@ void SearchEngine::report_progress(bool force) {
 }
 
 SearchResult SearchEngine::run() {
+  begin();
+  while (advance() == Step::CONTINUE) {
+  }
+  return end();
+}
+
+void SearchEngine::begin() {
   result_.status = SearchStatus::UNSOLVABLE;
   initialize();
-  bool stopped = false;
-  if (result_.status != SearchStatus::INITIAL_STATE_INVALID) {
-    while (step() == Step::CONTINUE) {
-      if (out_of_budget()) {
-        stopped = true;
-        break;
-      }
-    }
+  over_ = result_.status == SearchStatus::INITIAL_STATE_INVALID;
+}
+
+SearchEngine::Step SearchEngine::advance() {
+  if (over_) return Step::DONE;
+  if (step() == Step::DONE) {
+    over_ = true;
+  } else if (out_of_budget()) {
+    stopped_ = over_ = true;
   }
-  finish(stopped);
+  return over_ ? Step::DONE : Step::CONTINUE;
+}
+
+SearchResult SearchEngine::end() {
+  finish(stopped_);
   stats_.stored_states = space_.size();
   stats_.registry_bytes = space_.memory_bytes();
   stats_.search_seconds = elapsed();

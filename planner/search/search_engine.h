@@ -27,14 +27,23 @@ class SearchEngine {
   SearchEngine(const SearchEngine&) = delete;
   SearchEngine& operator=(const SearchEngine&) = delete;
 
-  // initialize(), then step() until the search ends or a budget runs out.
-  SearchResult run();
-
- protected:
   enum class Step : std::uint8_t {
     CONTINUE,  // more to do
     DONE,      // the search is over; result_ says how
   };
+
+  // initialize(), then step() until the search ends or a budget runs out.
+  SearchResult run();
+  // The same in pieces, so that several searches can take turns
+  // (anytime.h): begin(), then advance() while it says CONTINUE, then end().
+  void begin();
+  Step advance();
+  SearchResult end();
+  // The least f of what is still open (A*: a lower bound on the optimum).
+  virtual double open_bound() const { return stats_.last_f; }
+  const SearchStatistics& statistics() const { return stats_; }
+
+ protected:
   // Sets result_.status when the search cannot start (invalid initial state).
   virtual void initialize() = 0;
   virtual Step step() = 0;
@@ -67,6 +76,8 @@ class SearchEngine {
  private:
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
   double last_progress_ = 0.0;
+  bool stopped_ = false;
+  bool over_ = false;
 };
 
 }  // namespace pddl::planner

@@ -1,0 +1,93 @@
+#include "planner/search/anytime.h"
+
+#include <chrono>
+#include <cmath>
+#include <optional>
+#include <sstream>
+
+#include "planner/search/best_first.h"
+
+namespace pddl::planner {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+void announce(const SearchOptions& o, const std::string& line) {
+  if (o.progress) o.progress(line);
+}
+
+// Greedy best-first search for a first plan, within `seconds`.
+std::optional<SearchResult> first_plan(const core::Task& task, core::Simulator& sim, const TaskFacts& facts,
+                                       Heuristic& heuristic, const SearchOptions& options, double seconds) {
+  SearchOptions greedy = options;
+  greedy.mode = SearchMode::SATISFICING;
+  greedy.time_limit = seconds;
+  BestFirstSearch gbfs(task, sim, facts, heuristic, greedy);
+  SearchResult r = gbfs.run();
+  if (r.status != SearchStatus::SOLVED) return std::nullopt;
+  return r;
+}
+
+}  // namespace
+
+SearchResult anytime_search(const core::Task& task, core::Simulator& sim, const TaskFacts& facts,
+                            Heuristic& heuristic, const SearchOptions& options) {
+  const Clock::time_point start = Clock::now();
+  SearchOptions optimal = options;
+  optimal.mode = SearchMode::OPTIMAL;
+  BestFirstSearch astar(task, sim, facts, heuristic, optimal);
+  astar.begin();
+  const double limit = options.time_limit;
+  const double switch_at = std::isfinite(limit) ? std::min(options.greedy_after, limit / 10) : options.greedy_after;
+  std::optional<SearchResult> incumbent;
+  double found_at = std::numeric_limits<double>::quiet_NaN();
+  bool tried_greedy = false;
+  SearchEngine::Step step = SearchEngine::Step::CONTINUE;
+  while ((step = astar.advance()) == SearchEngine::Step::CONTINUE) {
+    if (tried_greedy || since(start) < switch_at) continue;
+    tried_greedy = true;
+    const double left = std::isfinite(limit) ? (limit - since(start)) / 2 : options.greedy_after * 10;
+    announce(options, "[anytime] A* has no plan yet after " + std::to_string(since(start)) +
+                          " s: greedy best-first search for a first plan");
+    incumbent = first_plan(task, sim, facts, heuristic, options, left);
+    if (incumbent) {
+      found_at = since(start);
+      std::ostringstream line;
+      line << "[anytime] plan 1: cost " << incumbent->cost << " at t=" << since(start) << " s; A* goes on to improve "
+           << "or prove it (lower bound " << astar.open_bound() << ")";
+      announce(options, line.str());
+      astar.set_upper_bound(incumbent->cost);
+    }
+  }
+  SearchResult r = astar.end();
+  if (r.status == SearchStatus::SOLVED) {
+    if (incumbent) announce(options, "[anytime] A* found a cheaper plan: cost " + std::to_string(r.cost) + ", optimal");
+    r.stats.first_plan_cost = incumbent ? incumbent->cost : r.cost;
+    r.stats.first_plan_seconds = incumbent ? found_at : r.stats.search_seconds;
+    return r;
+  }
+  if (!incumbent) return r;
+  // A* ended without a cheaper goal: exhausted (the incumbent is optimal),
+  // or stopped by a limit (the gap stays open).
+  const bool proven = r.status == SearchStatus::UNSOLVABLE;
+  SearchResult best = *incumbent;
+  best.optimal = proven && heuristic.admissible() && options.precision == 0.0;
+  best.lower_bound = proven ? best.cost : astar.open_bound();
+  const SearchStatistics greedy = best.stats;
+  best.stats = r.stats;  // A*'s, plus what the greedy search did
+  best.stats.expanded += greedy.expanded;
+  best.stats.generated += greedy.generated;
+  best.stats.evaluated += greedy.evaluated;
+  best.stats.first_plan_cost = incumbent->cost;
+  best.stats.first_plan_seconds = found_at;
+  best.stats.search_seconds = since(start);
+  announce(options, proven ? "[anytime] A* proved plan 1 optimal"
+                           : "[anytime] limit reached: plan 1 (cost " + std::to_string(best.cost) +
+                                 ") is the best found; the optimum is at least " + std::to_string(best.lower_bound));
+  return best;
+}
+
+}  // namespace pddl::planner

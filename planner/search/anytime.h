@@ -1,0 +1,21 @@
+// Anytime search, the planner's default: a plan soon, then better ones, then
+// the proof that the last one is optimal.
+//
+// A* runs first. If it has not finished after a short while (a tenth of the
+// time limit, at most `greedy_after` seconds), greedy best-first search with
+// the same heuristic takes over until it finds a plan (or has used half of
+// what is left); its plan is printed as the first improvement, and A* goes
+// on with that cost as an upper bound: states that cannot beat it are not
+// kept, and once the least f open reaches it nothing cheaper exists. A*
+// finding a goal finds the optimum. When the limits end A* first, the
+// result is the best plan found, with the proven lower bound beside it.
+#pragma once
+
+#include "planner/search/search.h"
+
+namespace pddl::planner {
+
+SearchResult anytime_search(const core::Task& task, core::Simulator& sim, const TaskFacts& facts,
+                            Heuristic& heuristic, const SearchOptions& options);
+
+}  // namespace pddl::planner
