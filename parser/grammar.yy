@@ -339,7 +339,15 @@ problem_body:
 
 init_elements:
   %empty { }
-| init_elements init_element { $$ = $1; $$.push_back($2); }
+| init_elements init_element
+    { $$ = $1;
+      ast::InitElement e = $2;
+      // A negated literal is meaningful inside a timed literal only.
+      if (e.kind == ast::InitKind::NOT_ATOM) {
+        st.sink.tolerated(e.loc, "negative literal '(not (" + e.name + " ...))' in :init; "
+                          ":init lists only what is true");
+      }
+      $$.push_back(std::move(e)); }
 | init_elements LPAREN error RPAREN { $$ = $1; }
 ;
 
@@ -347,9 +355,7 @@ init_element:
   LPAREN name terms RPAREN
     { $$ = init(ast::InitKind::ATOM, at(st, @1)); $$.name = $2; $$.args = $3; }
 | LPAREN NOT LPAREN name terms RPAREN RPAREN
-    { $$ = init(ast::InitKind::NOT_ATOM, at(st, @1)); $$.name = $4; $$.args = $5;
-      st.sink.tolerated($$.loc, "negative literal '(not (" + $$.name + " ...))' in :init; "
-                        ":init lists only what is true"); }
+    { $$ = init(ast::InitKind::NOT_ATOM, at(st, @1)); $$.name = $4; $$.args = $5; }
 | LPAREN EQ expr expr RPAREN
     { $$ = init(ast::InitKind::ASSIGN, at(st, @1)); $$.args = {$3, $4}; check_fluent_head(st, $$.args[0]); }
 | LPAREN AT NUMBER init_element RPAREN

@@ -41,6 +41,7 @@ struct HeuristicOptions {
   double dt = 1.0;
   double horizon = 3600.0;
   bool minimize = true;
+  bool layer_jumps = true;  // trr: take layers with no discrete change several at a time
 };
 
 // Names: "blind", "trr" (time-relaxed reachability plus the progress bound,

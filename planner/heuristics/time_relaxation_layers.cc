@@ -119,7 +119,7 @@ double TimeRelaxationHeuristic::estimate(const core::State& s) {
     const double due = next_due(t);
     int k = std::min(jump, static_cast<int>(std::floor((options_.horizon - t) / dt + 1e-9)));
     if (std::isfinite(due)) k = std::min(k, static_cast<int>(std::floor((due - t) / dt + 1e-9)));
-    if (k >= 2) {
+    if (k >= 2 && options_.layer_jumps) {
       const Discrete before = discrete();
       const std::vector<Interval> box_before = box_;
       const double cost = layer(t, k * dt);

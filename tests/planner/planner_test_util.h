@@ -65,8 +65,12 @@ class Enumerator {
     for (double v : s.values) put(&v, sizeof v);
     put(&s.time, sizeof s.time);
     for (const auto& r : s.running) {
+      auto a = r.action.value();
+      put(&a, sizeof a);
       put(&r.start, sizeof r.start);
       put(&r.duration, sizeof r.duration);
+      put(&r.min_duration, sizeof r.min_duration);
+      k.push_back(r.open ? 'o' : 'c');
     }
     for (auto e : s.fired_now) {
       auto v = e.value();
@@ -84,9 +88,17 @@ class Enumerator {
     return v;
   }
 
+  // The search's goal test (best_first.cc): the goal holds, also when only
+  // waiting reached it, and no open durative instance still runs.
+  bool is_goal(const core::State& s) const {
+    for (const auto& r : s.running)
+      if (r.open) return false;
+    return sim_.goal_holds(s);
+  }
+
   double compute(const core::State& s, int snaps_here) {
     ++nodes_;
-    if (sim_.goal_holds(s)) {
+    if (is_goal(s)) {
       if (visit_) visit_(s, 0.0);
       return 0.0;
     }

@@ -317,6 +317,88 @@ TEST(Durative, DurationConstraints) {
   EXPECT_EQ(o.rhs, 5.0);
 }
 
+TEST(Durative, DurationNonNegative) {
+  TaskBuilder b;
+  AtomId done = b.atom("done");
+  NumVarId temp = b.fluent("temp", 0.0);
+  DurativeAction d = heater(done, temp, 100.0);
+  d.duration = {{CmpOp::EQ, num(-2.0)}};
+  DurativeId heat = b.durative(d);
+  Simulator sim(b.task);
+  State s = sim.initial_state();
+  ASSERT_TRUE(sim.start(s).ok());
+  const Snap snaps[] = {Snap::start(heat, -2.0)};
+  Outcome o = sim.apply_happening(s, snaps);
+  EXPECT_EQ(o.violation, Violation::DURATION);
+  EXPECT_EQ(o.lhs, -2.0);
+}
+
+// A range whose duration the planner decides at the end: 1 <= ?d <= 5, no
+// ?duration read before the end.
+DurativeAction open_heater(AtomId done, NumVarId temp) {
+  DurativeAction d;
+  d.name = "heat";
+  d.duration.push_back({CmpOp::LE, num(5.0)});
+  d.duration.push_back({CmpOp::GE, num(1.0)});
+  d.end_effects.push_back(effects({done}, {}));
+  d.continuous.push_back(rate(temp, num(2.0)));
+  return d;
+}
+
+TEST(Durative, DurativeOpenEnd) {
+  TaskBuilder b;
+  AtomId done = b.atom("done");
+  NumVarId temp = b.fluent("temp", 0.0);
+  DurativeId heat = b.durative(open_heater(done, temp));
+  Simulator sim(b.task);
+  State s = sim.initial_state();
+  ASSERT_TRUE(sim.start(s).ok());
+  const Snap start[] = {Snap::start_open(heat)};
+  ASSERT_TRUE(sim.apply_happening(s, start).ok());
+  ASSERT_EQ(s.running.size(), 1u);
+  EXPECT_TRUE(s.running[0].open);
+  EXPECT_EQ(s.running[0].duration, 5.0);      // the longest: where it ends by itself
+  EXPECT_EQ(s.running[0].min_duration, 1.0);  // the least: before it no END
+  const Snap end[] = {Snap::end(heat)};
+  ASSERT_TRUE(sim.advance(s, 0.5).ok());
+  State early = s;
+  EXPECT_EQ(sim.apply_happening(early, end).violation, Violation::DURATION);
+  ASSERT_TRUE(sim.advance(s, 3.0).ok());
+  ASSERT_TRUE(sim.apply_happening(s, end).ok());
+  EXPECT_TRUE(s.running.empty());
+  EXPECT_TRUE(s.atoms[done.index()]);
+  EXPECT_DOUBLE_EQ(s.values[temp.index()], 6.0);
+  // Not ended: it ends at its longest duration.
+  State t = sim.initial_state();
+  ASSERT_TRUE(sim.start(t).ok());
+  ASSERT_TRUE(sim.apply_happening(t, start).ok());
+  ASSERT_TRUE(sim.advance(t, 9.0).ok());
+  EXPECT_TRUE(t.running.empty());
+  EXPECT_DOUBLE_EQ(t.values[temp.index()], 10.0);
+}
+
+TEST(Ordering, ValHappenings) {
+  TaskBuilder b;
+  NumVarId x = b.fluent("x", 1.0), y = b.fluent("y", 0.0);
+  ActionId inc1 = b.action("inc1", truth(), {effects({}, {}, {increase(x, num(1.0))})});
+  ActionId inc2 = b.action("inc2", truth(), {effects({}, {}, {increase(x, num(2.0))})});
+  ActionId read = b.action("read", cmp(var(x), CmpOp::GE, num(0.0)), {effects({}, {}, {assign(y, num(1.0))})});
+  SimOptions o = with(Ordering::SEQUENTIAL);
+  o.val_happenings = true;
+  Simulator sim(b.task, o);
+  State s = sim.initial_state();
+  ASSERT_TRUE(sim.start(s).ok());
+  // One by one, as the planner applies them: commuting increases may share
+  // an instant; a snap reading what an earlier one wrote may not.
+  ASSERT_TRUE(sim.apply_happening(s, std::vector<Snap>{Snap::action(inc1)}).ok());
+  ASSERT_TRUE(sim.apply_happening(s, std::vector<Snap>{Snap::action(inc2)}).ok());
+  State t = s;
+  EXPECT_EQ(sim.apply_happening(t, std::vector<Snap>{Snap::action(read)}).violation, Violation::MUTEX);
+  // Once time has moved on, it is a new happening.
+  ASSERT_TRUE(sim.advance(s, 1.0).ok());
+  EXPECT_TRUE(sim.apply_happening(s, std::vector<Snap>{Snap::action(read)}).ok());
+}
+
 TEST(Durative, OverAllMonitored) {
   TaskBuilder b;
   AtomId done = b.atom("done");

@@ -1,3 +1,4 @@
 # planner/search: A* against exhaustive enumeration on the small tasks, the rover end to end.
 pddl_add_test(planner_optimality_test SOURCES optimality_test.cc LIBS pddl_planner)
 pddl_add_rover_test(planner_rover_test SOURCES rover_test.cc LIBS pddl_planner)
+pddl_add_test(planner_successors_test SOURCES successors_test.cc LIBS pddl_planner)

@@ -6,6 +6,7 @@
 #include "tests/planner/planner_test_util.h"
 #include "tests/planner/cart.h"
 #include "tests/planner/shuttle.h"
+#include "tests/planner/timed_tasks.h"
 
 namespace pddl::planner::testing {
 namespace {
@@ -189,7 +190,10 @@ INSTANTIATE_TEST_SUITE_P(Metrics, Optimality,
                                            Case{"accumulated", kDriveDomain, kDriveProblem, 12.0},
                                            Case{"gears", kGearsDomain, kGearsProblem, 12.0},
                                            Case{"dwell", kShuttle4m.c_str(), kShuttleProblem, 10.0},
-                                           Case{"kinematic", kCart4m.c_str(), kCartProblem, 14.0}),
+                                           Case{"kinematic", kCart4m.c_str(), kCartProblem, 14.0},
+                                           Case{"ranged-durative", kHeaterDomain, kHeaterProblem, 12.0},
+                                           Case{"goal-by-waiting", kValveDomain, kValveProblem, 12.0},
+                                           Case{"long-forced-wait", kDoorDomain, kDoorProblem, 12.0}),
                          [](const auto& info) {
                            std::string n = info.param.name;
                            for (char& ch : n) if (ch == '-') ch = '_';
@@ -203,6 +207,10 @@ TEST(Optimality, KnownOptimaOfTheSmallTasks) {
   EXPECT_NEAR(Enumerator(ground_or_fail(kDeliverDomain, kDeliverProblem), 1, 4, 3).solve(), 10.0, 1e-9);
   EXPECT_NEAR(Enumerator(ground_or_fail(kDriveDomain, kDriveProblem), 1, 12, 3).solve(), 12.0, 1e-9);
   EXPECT_NEAR(Enumerator(ground_or_fail(kGearsDomain, kGearsProblem), 1, 12, 3).solve(), 12.0, 1e-9);
+  // Heat 4 s (temp 8), then seal; the goal by waiting: 5 s; the door: go at 7, cost 1.
+  EXPECT_NEAR(Enumerator(ground_or_fail(kHeaterDomain, kHeaterProblem), 1, 12, 3).solve(), 4.0, 1e-9);
+  EXPECT_NEAR(Enumerator(ground_or_fail(kValveDomain, kValveProblem), 1, 12, 3).solve(), 5.0, 1e-9);
+  EXPECT_NEAR(Enumerator(ground_or_fail(kDoorDomain, kDoorProblem), 1, 12, 3).solve(), 1.0, 1e-9);
 }
 
 TEST(TimeRelaxation, IsInformativeOnTotalTime) {
