@@ -74,7 +74,7 @@ for e in "${series[@]}"; do
     exp=$(jq -r '(.rounds | last | .expanded) // "-"' "$base.json" 2>/dev/null || echo -)
     first=$(jq -r '(.rounds | last | .first_plan_seconds) // "-"' "$base.json" 2>/dev/null || echo -)
     [ "$first" != - ] && first=$(printf '%.2f' "$first")
-    opt=$(jq -r '(.rounds | last | .optimal) // "-"' "$base.json" 2>/dev/null || echo -)
+    opt=$(jq -r '.rounds | last | if .optimal == null then "-" else .optimal end' "$base.json" 2>/dev/null || echo -)
     cost=$(jq -r '(.rounds | last | .cost) // "-"' "$base.json" 2>/dev/null || echo -)
     ours=- theirs=-
     if [ $rc -eq 0 ] && [ -s "$base.plan" ]; then

@@ -108,6 +108,7 @@ std::optional<SearchResult> search_round(const core::Task& task, const TaskFacts
   core::SimOptions sim_options;
   sim_options.ordering = core::Ordering::SEQUENTIAL;
   sim_options.val_happenings = so.val_happenings;
+  sim_options.over_all_at_end = true;
   // Looser than the validator's error control (core/task/tolerance.h).
   sim_options.integration.rtol = core::tol::kPlannerAdaptiveRtol;
   sim_options.integration.atol = core::tol::kPlannerAdaptiveRtol;

@@ -244,6 +244,12 @@ Outcome Simulator::Impl::check_part(const State& s, const Part& p) const {
   if (p.pre && !holds(*p.pre, s, p.duration)) {
     return explain(Violation::PRECONDITION, p.subject, p.index, s, *p.pre, p.duration);
   }
+  if (options.over_all_at_end && p.subject == Subject::DURATIVE_END) {
+    const Condition& over_all = task.durative_actions[static_cast<std::size_t>(p.index)].over_all;
+    if (!holds_slack(over_all, s.atoms, context(s, p.duration), -tol::kOverAllEndMargin)) {
+      return explain(Violation::INVARIANT, Subject::DURATIVE_OVER_ALL, p.index, s, over_all, p.duration);
+    }
+  }
   return {};
 }
 
@@ -370,8 +376,9 @@ Outcome Simulator::Impl::cascade(State& s) {
 Outcome Simulator::Impl::check_state(const State& s) const {
   for (const RunningAction& r : s.running) {
     // The over-all interval is open: an action ending now is checked by its
-    // at-end, one starting now just after (time_passing.cc).
-    if (r.end() <= s.time + tol::kSameInstant) continue;
+    // at-end, one starting now just after (time_passing.cc); its last
+    // moments are not monitored [OverAllEndGrace].
+    if (r.end() <= s.time + tol::kInvariantEndGrace) continue;
     if (r.start >= s.time - tol::kSameInstant) continue;
     const DurativeAction& d = task.durative_actions[r.action.index()];
     if (!holds(d.over_all, s, r.duration)) {

@@ -74,6 +74,13 @@ struct SimOptions {
   // interferes with an earlier one ([MutexSnaps]), and none comes after
   // events that an earlier one's cascade fired. A violation is MUTEX.
   bool val_happenings = false;
+  // The over-all condition must also hold at the end instant, on the state
+  // the end meets, by tol::kOverAllEndMargin [OverAllAtEnd]. PDDL's interval
+  // is open there; VAL's numerics reject a plan whose invariant touches its
+  // bound exactly at the end (a tank emptied as its refuelling ends), so the
+  // planner searches with the closed interval and its plans hold in both
+  // readings.
+  bool over_all_at_end = false;
   int max_cascade_rounds = 1000;       // [EventCascadeFixpoint]
   // Trace samples during time passing, every trace_step seconds of absolute
   // time (0 = only at the ends of advance() and at happenings).

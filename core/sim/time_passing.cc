@@ -76,6 +76,7 @@ void Simulator::Impl::build_watches(const State& s) {
                        &task.processes[p].precondition, 0.0});
   }
   for (const RunningAction& r : s.running) {
+    if (r.end() <= s.time + tol::kInvariantEndGrace) continue;  // [OverAllEndGrace]
     watches.push_back({Watch::Kind::INVARIANT, r.action.value(),
                        &task.durative_actions[r.action.index()].over_all, r.duration});
   }

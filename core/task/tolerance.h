@@ -26,6 +26,18 @@ inline constexpr double kCrossingTime = 1e-9;
 // instant. Far below any planning step, far above double rounding at t ~ 1e6.
 inline constexpr double kSameInstant = 1e-9;
 
+// The last stretch of a durative action in which its over-all condition is
+// not monitored [OverAllEndGrace]. The over-all interval is open at the end,
+// and a condition that touches its bound exactly there (a tank that empties
+// as the refuelling ends: a double root) reads as false a few ulps of the
+// values before it, which is a fraction of a microsecond in time.
+inline constexpr double kInvariantEndGrace = 1e-6;
+
+// [OverAllAtEnd] (the planner's search only): the margin by which an
+// over-all condition must hold at its action's end. A value that merely
+// rounds to the right side of its bound there is what VAL rejects.
+inline constexpr double kOverAllEndMargin = 1e-6;
+
 // A stretch of time passing shorter than this that ends in a crossing counts
 // towards the Zeno limit (1000 in a row): chattering processes end with a
 // ZENO violation instead of a hang.
