@@ -24,6 +24,9 @@ struct Diagnostic {
   bool tolerated = false;
 };
 
+// A message is stored readable: control bytes are escaped (\x00), a quoted
+// run of echoed input longer than 80 bytes is cut to 60 and "...", and the
+// whole message to 1000 bytes.
 class DiagnosticSink {
  public:
   explicit DiagnosticSink(bool strict = false) : strict_(strict) {}

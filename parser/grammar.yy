@@ -11,7 +11,7 @@
 %define api.value.type variant
 %define api.value.automove
 %define api.filename.type {const std::string}
-%define parse.error detailed
+%define parse.error custom
 %locations
 
 %parse-param {yyscan_t scanner} {ParseState& st}
@@ -359,5 +359,20 @@ init_element:
 %%
 
 void pddl::detail::Parser::error(const location_type& loc, const std::string& message) {
-  report_syntax_error(st, loc, message);
+  pddl::detail::report_syntax_error(st, loc, message);
+}
+
+// Bison's "detailed" wording, plus what an unknown ':keyword' needs: its
+// text, every keyword expected there, and the nearest one
+// (syntax_error_text).
+void pddl::detail::Parser::report_syntax_error(const context& ctx) const {
+  const int count = ctx.expected_tokens(nullptr, 0);
+  std::vector<symbol_kind_type> kinds(static_cast<std::size_t>(count) + 1);
+  ctx.expected_tokens(kinds.data(), count + 1);
+  std::vector<std::string> expected;
+  for (int i = 0; i < count; ++i) expected.push_back(symbol_name(kinds[static_cast<std::size_t>(i)]));
+  const symbol_kind_type kind = ctx.token();
+  std::string unexpected = kind == symbol_kind::S_YYEMPTY ? "" : symbol_name(kind);
+  std::string keyword = kind == symbol_kind::S_KEYWORD ? ctx.lookahead().value.as<std::string>() : "";
+  pddl::detail::report_syntax_error(st, ctx.location(), syntax_error_text(unexpected, expected, keyword));
 }

@@ -29,7 +29,67 @@ void check_duration(ParseState& st, const ast::Condition& c) {
   for (const ast::Condition& kid : c.kids) check_duration(st, kid);
 }
 
+// Levenshtein distance, for suggestions (keywords are short).
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// The expected keyword nearest to `written` ("':precondition'" for
+// ":precondtion"), or "" when none is close: at most a third of the
+// keyword's letters may differ.
+std::string nearest_keyword(const std::string& written, const std::vector<std::string>& expected) {
+  std::string best;
+  std::size_t best_distance = std::max<std::size_t>(1, written.size() / 3) + 1;
+  for (const std::string& e : expected) {
+    // Token names of keywords are quoted: "':precondition'".
+    if (e.size() < 3 || e[0] != '\'' || e[1] != ':' || e.back() != '\'') continue;
+    std::size_t d = edit_distance(written, std::string_view(e).substr(1, e.size() - 2));
+    if (d < best_distance) {
+      best_distance = d;
+      best = e;
+    }
+  }
+  return best;
+}
+
+std::string join_or(const std::vector<std::string>& items, bool one_of) {
+  std::string text;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    if (i > 0) text += !one_of || i + 1 == items.size() ? " or " : ", ";
+    text += items[i];
+  }
+  return (one_of && items.size() > 2 ? "one of " : "") + text;
+}
+
 }  // namespace
+
+std::string syntax_error_text(const std::string& unexpected,
+                              const std::vector<std::string>& expected,
+                              const std::string& keyword) {
+  if (unexpected.empty()) return "syntax error";
+  if (keyword.empty()) {
+    std::string text = "unexpected " + unexpected;
+    if (!expected.empty() && expected.size() <= 4) text += ", expected " + join_or(expected, false);
+    return text;
+  }
+  std::string written = ":" + keyword;
+  std::string text = "unexpected '" + written + "'";
+  if (!expected.empty()) text += ", expected " + join_or(expected, true);
+  std::string near = nearest_keyword(written, expected);
+  if (!near.empty()) text += "; did you mean " + near + "?";
+  return text;
+}
 
 ast::SourceLocation at(const ParseState& st, const Location& loc) {
   return {st.file, loc.begin.line, loc.begin.column};

@@ -62,4 +62,16 @@ ast::Metric make_metric(ParseState& st, const std::string& direction, const Loca
 void extra_close_paren(ParseState& st, const Location& where);
 void report_syntax_error(ParseState& st, const Location& where, const std::string& message);
 
+// The text of a syntax error, as Bison's "detailed" messages word it but
+// without their "syntax error, " prefix: "unexpected ')', expected '(' or
+// name" (expected tokens are listed only when there are at most four).
+// `keyword` is the text of an unknown ':keyword' (the lookahead), or empty:
+// then the keyword itself is named, every expected token is listed, and the
+// nearest expected keyword (edit distance) is suggested:
+// "unexpected ':precondtion', expected one of ':parameters', ... or ')';
+// did you mean ':precondition'?"
+std::string syntax_error_text(const std::string& unexpected,
+                              const std::vector<std::string>& expected,
+                              const std::string& keyword);
+
 }  // namespace pddl::detail
