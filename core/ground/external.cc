@@ -2,6 +2,7 @@
 
 #include <dlfcn.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cstdlib>
 #include <filesystem>
@@ -27,15 +28,10 @@ bool is_file(const fs::path& p) {
 std::string find_library(const std::string& name, const ExternalSearch& search,
                          std::vector<std::string>& tried) {
   if (name.find('/') != std::string::npos) {
-    std::vector<fs::path> candidates = {fs::path(name)};
-    if (fs::path(name).is_relative() && !search.domain_dir.empty()) {
-      candidates.push_back(fs::path(search.domain_dir) / name);
-    }
-    for (const fs::path& c : candidates) {
-      tried.push_back(c.string());
-      if (is_file(c)) return c.string();
-    }
-    return "";
+    fs::path p(name);
+    if (p.is_relative()) p = fs::path(search.domain_dir.empty() ? "." : search.domain_dir) / p;
+    tried.push_back(p.string());
+    return is_file(p) ? p.string() : "";
   }
   for (const std::string& dir : external_search_dirs(search)) {
     for (const std::string& file : external_library_file_names(name)) {
@@ -83,6 +79,25 @@ std::string external_symbol_name(const std::string& function) {
   std::string s = "pddl_ext_";
   for (char c : function) s += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
   return s;
+}
+
+bool refuse_external_code(const SymbolTable& symbols, DiagnosticSink& sink) {
+  std::string first_library;
+  for (const ExternalSymbol& x : symbols.externals) {
+    if (!x.library.empty()) {
+      first_library = x.library;
+      break;
+    }
+  }
+  std::vector<std::string> reported;
+  for (const ExternalSymbol& x : symbols.externals) {
+    std::string lib = x.library.empty() ? first_library : x.library;
+    if (std::find(reported.begin(), reported.end(), lib) != reported.end()) continue;
+    reported.push_back(lib);
+    sink.error(x.loc, "external function '" + x.name + "' needs code from library '" + lib +
+                          "', and --no-external forbids loading any");
+  }
+  return symbols.externals.empty();
 }
 
 bool bind_externals(const SymbolTable& symbols, const ExternalSearch& search,

@@ -19,7 +19,10 @@ namespace pddl::core {
 // Where libraries named without a '/' are looked for, in this order: `dirs`
 // (the --external-path flag), `domain_dir`, the PDDL_EXTERNAL_PATH environment
 // variable (colon-separated) when `use_environment`, then the build's default
-// directory (PDDL_DEFAULT_EXTERNAL_DIR, when compiled in).
+// directory (PDDL_DEFAULT_EXTERNAL_DIR, when compiled in). A name with a '/'
+// is a path: an absolute one is used as written, a relative one is resolved
+// against `domain_dir` only, never the current folder (a copy planted in the
+// folder the tool runs from must not be loaded instead of the domain's).
 struct ExternalSearch {
   std::vector<std::string> dirs;
   std::string domain_dir;
@@ -36,6 +39,11 @@ std::vector<std::string> external_library_file_names(const std::string& name);
 // "engine-power" -> "pddl_ext_engine_power": every character that cannot be
 // part of a C name ('-', and the '.' of VAL's Class.f) becomes '_'.
 std::string external_symbol_name(const std::string& function);
+
+// For --no-external: reports, at the first function declared from each
+// library, that the library would have to be loaded and is not. Returns
+// true when the domain needs no external code.
+bool refuse_external_code(const SymbolTable& symbols, DiagnosticSink& sink);
 
 // Loads the libraries and fills task.externals (by the symbol table's
 // external index, which is the ExternalId) and task.library_handles.

@@ -3,6 +3,9 @@
 #include <chrono>
 #include <filesystem>
 
+#include "core/ground/external.h"
+#include "core/load/input_file.h"
+#include "core/load/run_limits.h"
 #include "core/typecheck/typecheck.h"
 #include "parser/parse.h"
 
@@ -24,13 +27,21 @@ struct Parsed {
   const ast::Problem* problem = nullptr;
 };
 
+// Reads (regular files only, capped in size: input_file.h) and parses.
+ast::File parse_input(const std::string& path, const std::string& what, DiagnosticSink& sink) {
+  std::optional<std::string> text = read_input_file(path, what, sink);
+  if (!text) return {};
+  return parse_text(*text, path, sink);
+}
+
 // `problem_optional`: a lone domain file with no problem is fine (parse
 // summaries of domain files).
 bool read_pair(const std::string& domain_path, const std::string& problem_path,
                DiagnosticSink& sink, Parsed& out, bool problem_optional = false) {
-  out.domain_file = parse_file(domain_path, sink);
+  set_phase("parsing");
+  out.domain_file = parse_input(domain_path, "domain", sink);
   bool same = problem_path.empty() || problem_path == domain_path;
-  if (!same) out.problem_file = parse_file(problem_path, sink);
+  if (!same && stop_requested() == StopReason::NONE) out.problem_file = parse_input(problem_path, "problem", sink);
   if (sink.has_errors()) return false;
   const ast::File& pf = same ? out.domain_file : out.problem_file;
   ast::SourceLocation dloc, ploc;
@@ -82,11 +93,14 @@ std::optional<Task> load_task(const std::string& domain_path, const std::string&
   Parsed parsed;
   bool ok = read_pair(domain_path, problem_path, sink, parsed);
   local.parse_seconds = since(t0);
-  if (!ok) return std::nullopt;
+  if (!ok || stop_requested() != StopReason::NONE) return std::nullopt;
+  set_phase("type checking");
   t0 = Clock::now();
   SymbolTable symbols = typecheck(*parsed.domain, parsed.problem, sink);
   local.typecheck_seconds = since(t0);
-  if (sink.has_errors()) return std::nullopt;
+  if (sink.has_errors() || stop_requested() != StopReason::NONE) return std::nullopt;
+  if (!options.allow_external && !refuse_external_code(symbols, sink)) return std::nullopt;
+  set_phase("grounding");
   GroundOptions g;
   g.external_dirs = options.external_path;
   std::filesystem::path dir = std::filesystem::path(domain_path).parent_path();

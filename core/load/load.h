@@ -21,6 +21,9 @@ struct LoadOptions {
   bool strict = false;
   std::vector<std::string> external_path;  // --external-path directories
   bool use_environment = true;             // read PDDL_EXTERNAL_PATH
+  // false (--no-external): a domain that needs compiled code is refused
+  // with a located error naming the library; nothing is loaded.
+  bool allow_external = true;
 };
 
 struct LoadStats {
@@ -33,6 +36,9 @@ struct LoadStats {
 // Either file may hold both (ENHSP snippets do); if `problem_path` is empty
 // or equal to `domain_path`, the problem is taken from the domain file.
 // When a file holds several domains, the one the problem names is used.
+// Only regular files are read, up to core::kMaxInputBytes (input_file.h).
+// Also returns nullopt, without an error, when the run was asked to stop
+// (run_limits.h) between two of its phases: callers check stop_requested().
 std::optional<Task> load_task(const std::string& domain_path, const std::string& problem_path,
                               const LoadOptions& options, DiagnosticSink& sink,
                               LoadStats* stats = nullptr);
