@@ -1,48 +1,94 @@
 // planner DOMAIN PROBLEM: cost-optimal planning on the discretised PDDL+
 // model, with the plan checked in continuous time before it is printed.
-// Exit codes: core/load/exit_codes.h (documented in the README).
+// Exit codes: core/load/exit_codes.h (documented in docs/exit-codes.md).
 #include <CLI/CLI.hpp>
 
 #include <cmath>
-#include <fstream>
 #include <iostream>
-#include <sstream>
+#include <string>
 
+#include "core/load/cli_checks.h"
 #include "core/load/cli_main.h"
 #include "core/load/exit_codes.h"
-#include "core/load/load.h"
+#include "core/load/output_file.h"
+#include "core/load/run_limits.h"
 #include "planner/run.h"
 
+namespace {
+
+// Beyond these the run could not end: the search counts time in int64
+// ticks of dt, and the plan check scans the horizon in validate-steps.
+constexpr double kMaxTicks = 1e10;
+constexpr double kMaxValidateSteps = 1e9;
+
+// The checks that involve more than one option, and the output paths; ""
+// when the command line is fine.
+std::string usage_error(const pddl::planner::RunOptions& o) {
+  using pddl::cli::readable;
+  if (o.search.horizon / o.search.dt > kMaxTicks) {
+    return "--delta " + readable(o.search.dt) + " over --horizon " + readable(o.search.horizon) +
+           " is " + readable(o.search.horizon / o.search.dt) + " ticks, more than " +
+           readable(kMaxTicks) + "; give a larger --delta or a shorter --horizon";
+  }
+  if (o.epsilon >= o.search.dt) {
+    return "--epsilon " + readable(o.epsilon) + " must be smaller than --delta " +
+           readable(o.search.dt) + " (same-instant steps are spaced by epsilon within a tick)";
+  }
+  if (!o.no_validate && o.search.horizon / o.validate_scan > kMaxValidateSteps) {
+    return "--validate-step " + readable(o.validate_scan) + " over --horizon " +
+           readable(o.search.horizon) + " is " + readable(o.search.horizon / o.validate_scan) +
+           " checks, more than " + readable(kMaxValidateSteps) + "; give a larger --validate-step";
+  }
+  return pddl::core::check_output_paths({{"domain", o.domain}, {"problem", o.problem}},
+                                        {{"--plan-out", o.plan_out}, {"--json", o.json_out}});
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  namespace cli = pddl::cli;
   pddl::planner::RunOptions opt;
+  pddl::core::RunLimits limits;
   CLI::App app{"Cost-optimal PDDL+ planner on a time-discretised model"};
   app.add_option("domain", opt.domain, "PDDL+ domain file")->required();
   app.add_option("problem", opt.problem, "PDDL+ problem file (may be omitted if the domain file holds it)");
   app.add_flag("--parse-only", opt.parse_only, "parse and type-check both files, print a summary");
   app.add_flag("--strict", opt.strict, "tolerated untidy input becomes an error");
-  app.add_option("--delta", opt.search.dt, "planning time step dt in seconds")->check(CLI::PositiveNumber);
-  app.add_option("--horizon", opt.search.horizon, "no plan may go past this time (s)")->check(CLI::PositiveNumber);
+  app.add_option("--delta", opt.search.dt, "planning time step dt in seconds")->check(cli::positive());
+  app.add_option("--horizon", opt.search.horizon, "no plan may go past this time (s)")->check(cli::positive());
   app.add_option("--heuristic", opt.heuristic, "auto (default) | blind | trr | progress (admissible) | goal-count (satisficing)");
   app.add_flag("--satisficing", opt.satisficing, "greedy best-first search: fast, not optimal");
   app.add_option("--precision", opt.search.precision,
-                 "merge states whose fluents agree on this grid (approximate; 0 = exact)")->check(CLI::NonNegativeNumber);
+                 "merge states whose fluents agree on this grid (approximate; 0 = exact)")->check(cli::non_negative());
   app.add_flag("--no-dominance", opt.no_dominance, "compare every fluent exactly in duplicate detection");
   app.add_flag("--hash-compaction", opt.search.hash_compaction,
                "store only a 64-bit signature of each state's key (less memory; the chance of a wrong prune is reported)");
-  app.add_option("--time-limit", opt.search.time_limit, "seconds of search")->check(CLI::PositiveNumber);
-  app.add_option("--memory-limit", opt.search.memory_limit_mb, "MB of resident memory");
+  app.add_option("--time-limit", limits.time_limit_s,
+                 "seconds of wall-clock time for the whole run (parsing to the plan check)")->check(cli::time_limit());
+  app.add_option("--memory-limit", limits.memory_limit_mb,
+                 "MB of resident memory for the whole run")->check(cli::memory_limit());
   app.add_option("--plan-out", opt.plan_out, "write the plan to FILE as well as to stdout");
   app.add_option("--json", opt.json_out, "write statistics and the plan as JSON to FILE");
-  app.add_option("--epsilon", opt.epsilon, "spacing of same-instant steps in the written plan (s)")->check(CLI::PositiveNumber);
+  app.add_option("--epsilon", opt.epsilon, "spacing of same-instant steps in the written plan (s)")
+      ->check(cli::number_in(1e-9, 1e9));
   app.add_flag("--no-validate", opt.no_validate, "do not check the plan in continuous time");
-  app.add_option("--refine", opt.refine, "if the plan fails the check, halve dt and search again, up to N times");
+  app.add_option("--refine", opt.refine, "if the plan fails the check, halve dt and search again, up to N times")
+      ->check(cli::count_in(0, 30));
   app.add_option("--validate-step", opt.validate_scan,
-                 "longest stretch between condition checks when validating (s)")->check(CLI::PositiveNumber);
+                 "longest stretch between condition checks when validating (s)")->check(cli::positive());
   app.add_option("--external-path", opt.external_path, "directory to search for external-function libraries");
+  app.add_flag("--no-external", opt.no_external, "refuse to load external-function libraries (no code is run)");
   app.add_flag("--wait-for-goal", opt.search.wait_for_goal,
                "accept a goal that processes reach after the last action (ENHSP's @PlanEND; not a VAL plan)");
   app.add_flag("--report", opt.report, "print a timeline of the plan and a summary (like the paper's Tables 2-3)");
   app.add_flag("--quiet", opt.quiet, "no progress or statistics on stderr");
-  return pddl::parse_and_run(app, argc, argv, "planner",
-                             [&] { return pddl::planner::run(opt, std::cout, std::cerr); });
+  return pddl::parse_and_run(app, argc, argv, "planner", limits, [&] {
+    if (std::string why = usage_error(opt); !why.empty()) {
+      std::cerr << "planner: " << why << '\n';
+      return static_cast<int>(pddl::EXIT_USAGE);
+    }
+    // The search's own check also counts the registry's next doubling.
+    opt.search.memory_limit_mb = static_cast<std::size_t>(std::ceil(limits.memory_limit_mb));
+    return pddl::planner::run(opt, std::cout, std::cerr);
+  });
 }

@@ -4,13 +4,15 @@
 
 #include <cmath>
 #include <limits>
-#include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <sstream>
 
 #include "core/load/exit_codes.h"
 #include "core/load/load.h"
+#include "core/load/output_file.h"
+#include "core/load/run_limits.h"
 #include "core/task/tolerance.h"
 #include "planner/heuristics/heuristic.h"
 #include "planner/output/plan_report.h"
@@ -59,6 +61,31 @@ nlohmann::json statistics_json(const SearchResult& r) {
   return j;
 }
 
+// A file the user asked for; false (with the message) if it was not written.
+bool write_requested(std::ostream& err, const std::string& path,
+                     const std::function<void(std::ostream&)>& fill) {
+  std::string why = core::write_output_file(path, fill);
+  if (!why.empty()) err << "planner: " << why << '\n';
+  return why.empty();
+}
+
+// The run was stopped by a limit or a signal (core/load/run_limits.h): say
+// so, print the best plan found so far if there is one (not checked in
+// continuous time: the run has no time left for it), and return the code.
+int report_stop(std::ostream& out, std::ostream& err, const core::Task& task, const SearchResult* r,
+                double epsilon) {
+  core::StopReason why = core::stop_requested();
+  err << "planner: " << core::describe_stop(why) << '\n';
+  if (r != nullptr && r->status == SearchStatus::SOLVED) {
+    err << "planner: the best plan found so far (cost " << r->cost
+        << ", not proven optimal, not checked in continuous time):\n";
+    write_plan(out, schedule_for_val(task, r->plan, epsilon), time_decimals(epsilon));
+  }
+  return core::exit_code(why);
+}
+
+bool stopped() { return core::stop_requested() != core::StopReason::NONE; }
+
 }  // namespace
 
 int run(const RunOptions& opt, std::ostream& out, std::ostream& err) {
@@ -66,6 +93,7 @@ int run(const RunOptions& opt, std::ostream& out, std::ostream& err) {
   core::LoadOptions lo;
   lo.strict = opt.strict;
   lo.external_path = opt.external_path;
+  lo.allow_external = !opt.no_external;
   if (opt.parse_only) {
     auto summary = core::parse_summary(opt.domain, opt.problem, lo, sink);
     sink.print(err);
@@ -76,6 +104,10 @@ int run(const RunOptions& opt, std::ostream& out, std::ostream& err) {
   core::LoadStats ls;
   std::optional<core::Task> loaded = core::load_task(opt.domain, opt.problem, lo, sink, &ls);
   sink.print(err);
+  if (stopped()) {
+    err << "planner: " << core::describe_stop(core::stop_requested()) << " while loading\n";
+    return core::exit_code(core::stop_requested());
+  }
   if (!loaded) return EXIT_INPUT;
   const core::Task& task = *loaded;
   if (!opt.quiet) {
@@ -101,7 +133,9 @@ int run(const RunOptions& opt, std::ostream& out, std::ostream& err) {
     sim_options.integration.atol = core::tol::kPlannerAdaptiveRtol;
     core::Simulator sim(task, sim_options);
     HeuristicOptions ho{so.dt, so.horizon, !task.metric || task.metric->minimize};
+    core::set_phase("heuristic set-up");
     std::unique_ptr<Heuristic> h = make_heuristic(hname, task, ho);
+    if (stopped()) return report_stop(out, err, task, nullptr, opt.epsilon);
     if (!h) {
       err << "planner: unknown heuristic '" << hname << "' (auto, blind, trr, progress, goal-count)\n";
       return EXIT_USAGE;
@@ -113,11 +147,20 @@ int run(const RunOptions& opt, std::ostream& out, std::ostream& err) {
                                                                : "not proven non-negative, checked on every transition")
           << "\n";
     }
+    core::set_phase("search");
     SearchResult r = search(task, sim, *h, so);
     if (!opt.quiet) print_statistics(err, r, so.dt);
     nlohmann::json jr = statistics_json(r);
     jr["dt"] = so.dt;
     jr["heuristic"] = h->name();
+    // The search's own memory check (it counts the registry's next
+    // doubling) is the run's memory limit too.
+    if (r.status == SearchStatus::MEMORY_LIMIT) core::request_stop(core::StopReason::MEMORY_LIMIT);
+    if (stopped()) {
+      json["rounds"].push_back(jr);
+      code = report_stop(out, err, task, &r, opt.epsilon);
+      break;
+    }
 
     if (r.status != SearchStatus::SOLVED) {
       json["rounds"].push_back(jr);
@@ -155,8 +198,14 @@ int run(const RunOptions& opt, std::ostream& out, std::ostream& err) {
       // With --wait-for-goal the goal is checked at the plan's end time, as
       // `validate --end-time` does; otherwise at the last happening (VAL).
       double end = so.wait_for_goal ? r.end_time : std::numeric_limits<double>::quiet_NaN();
+      core::set_phase("plan check");
       core::ReplayResult check =
           fit_to_val(task, steps, vo, opt.epsilon, 20 * (static_cast<int>(steps.size()) + 1), end);
+      if (stopped()) {
+        json["rounds"].push_back(jr);
+        code = report_stop(out, err, task, &r, opt.epsilon);
+        break;
+      }
       valid = check.valid();
       std::string why = !check.outcome.ok() ? core::describe(task, check.outcome)
                         : check.goal_reached ? "" : "the goal does not hold after the last step";
@@ -184,25 +233,24 @@ int run(const RunOptions& opt, std::ostream& out, std::ostream& err) {
     if (so.wait_for_goal) {
       out << "; the goal holds at t=" << r.end_time << " after waiting (validate --end-time " << r.end_time << ")\n";
     }
-    if (!opt.plan_out.empty()) {
-      std::ofstream f(opt.plan_out);
-      write_plan(f, steps, decimals);
-      if (!f) err << "planner: cannot write " << opt.plan_out << '\n';
-    }
+    bool written = opt.plan_out.empty() ||
+                   write_requested(err, opt.plan_out, [&](std::ostream& f) { write_plan(f, steps, decimals); });
     if (opt.report) {
+      core::set_phase("report");
       core::SimOptions vo;
       vo.ordering = core::Ordering::VAL;
       vo.scan_step = opt.validate_scan;
       print_plan_report(out, make_plan_report(task, to_resolved(steps), vo, opt.epsilon, so.dt));
     }
-    code = valid ? EXIT_SOLVED : EXIT_PLAN_INVALID;
+    code = !written ? EXIT_WRITE_FAILED : valid ? EXIT_SOLVED : EXIT_PLAN_INVALID;
     break;
   }
   if (!opt.json_out.empty()) {
+    core::set_phase("writing the JSON");
     json["exit_code"] = code;
-    std::ofstream f(opt.json_out);
-    f << json.dump(2) << '\n';
-    if (!f) err << "planner: cannot write " << opt.json_out << '\n';
+    if (!write_requested(err, opt.json_out, [&](std::ostream& f) { f << json.dump(2) << '\n'; })) {
+      code = EXIT_WRITE_FAILED;
+    }
   }
   return code;
 }

@@ -25,11 +25,14 @@ struct RunOptions {
   int refine = 0;
   double validate_scan = 0.01;
   std::vector<std::string> external_path;
+  bool no_external = false;  // refuse to load external-function libraries
   bool report = false;
   bool quiet = false;
 };
 
-// Returns the process exit code (core/load/exit_codes.h).
+// Returns the process exit code (core/load/exit_codes.h). Stops between
+// phases, and the search at its next expansion, once the run's limits say
+// so (core/load/run_limits.h).
 int run(const RunOptions& options, std::ostream& out, std::ostream& err);
 
 }  // namespace pddl::planner

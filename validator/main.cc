@@ -1,25 +1,29 @@
 // validate DOMAIN PROBLEM PLAN: is this plan valid in continuous time, and
 // if not, what goes wrong first, when and by how much. Also writes the full
 // report as JSON, the fluents over time as CSV, and a plot.
-// Exit codes: core/load/exit_codes.h (0 valid, 7 invalid, 3 bad input, 2 usage).
+// Exit codes: core/load/exit_codes.h (documented in docs/exit-codes.md).
 #include <CLI/CLI.hpp>
 
-#include <fstream>
 #include <iostream>
 #include <map>
 
 #include <nlohmann/json.hpp>
 
+#include "core/load/cli_checks.h"
 #include "core/load/cli_main.h"
 #include "core/load/exit_codes.h"
 #include "core/load/load.h"
+#include "core/load/output_file.h"
+#include "core/load/run_limits.h"
 #include "core/task/tolerance.h"
 #include "validator/check.h"
 #include "validator/plan_reader.h"
 #include "validator/plot_plan.h"
+#include "validator/step_limits.h"
 #include "validator/trace.h"
 
 namespace {
+
 
 struct Args {
   std::string domain, problem, plan;
@@ -32,72 +36,89 @@ struct Args {
   bool verbose = false;
   bool strict = false;
   std::vector<std::string> external_path;
+  bool no_external = false;
 };
 
 bool ends_with(const std::string& s, const std::string& tail) {
   return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
 
-// Writes --trace and --plot; false (with a message) if a file cannot be written.
-bool write_outputs(const Args& a, const pddl::core::Task& task,
-                   const pddl::validator::CheckResult& result) {
+bool report_write(const std::string& why) {
+  if (!why.empty()) std::cerr << "validate: " << why << '\n';
+  return why.empty();
+}
+
+// The plot: an SVG, or a PNG that rsvg-convert makes from an SVG. Both
+// intermediate files are private temporaries, so no user file is touched
+// but the one named by --plot.
+bool write_plot(const Args& a, const pddl::core::Task& task, const pddl::validator::CheckResult& result) {
   using namespace pddl::validator;
+  std::vector<std::string> unknown;
+  std::vector<Series> series = plot_series(task, result, a.fluents, unknown);
+  for (const std::string& u : unknown) std::cerr << "validate: --fluents: no fluent named '" << u << "'\n";
+  if (series.empty()) std::cerr << "validate: nothing to plot (no fluent changes)\n";
+  auto svg = [&](std::ostream& f) {
+    write_svg_plot(f, series,
+                   plot_options(result, std::string(result.report.valid ? "valid: " : "INVALID: ") + a.plan));
+  };
+  if (!ends_with(a.plot_out, ".png")) return report_write(pddl::core::write_output_file(a.plot_out, svg));
+  pddl::core::TemporaryFile svg_file("plot", ".svg"), png_file("plot", ".png");
+  if (svg_file.path().empty() || png_file.path().empty()) {
+    return report_write("cannot make a temporary file for the plot");
+  }
+  if (!report_write(pddl::core::write_output_file(svg_file.path(), svg))) return false;
+  std::string error;
+  if (!convert_svg_to_png(svg_file.path(), png_file.path(), error)) return report_write(error);
+  return report_write(pddl::core::copy_to_output_file(png_file.path(), a.plot_out));
+}
+
+nlohmann::json report_json(const Args& a, const pddl::validator::Plan& plan,
+                           const pddl::validator::CheckResult& result) {
+  nlohmann::json j = pddl::validator::to_json(result.report);
+  j["exit_code"] = result.exit_code;
+  j["domain"] = a.domain;
+  j["problem"] = a.problem;
+  nlohmann::json steps = nlohmann::json::array();
+  for (const pddl::validator::PlanStep& st : plan.steps) {
+    nlohmann::json s = {{"time", st.time}, {"action", st.action}, {"line", st.loc.line}};
+    if (st.duration) s["duration"] = *st.duration;
+    steps.push_back(std::move(s));
+  }
+  j["steps"] = std::move(steps);
+  j["plan_end"] = plan.end_time ? nlohmann::json(*plan.end_time) : nlohmann::json(nullptr);
+  j["goal_at_plan_end"] = result.goal_at_plan_end ? nlohmann::json(*result.goal_at_plan_end)
+                                                  : nlohmann::json(nullptr);
+  return j;
+}
+
+// --json, --trace and --plot; false (with a message) if one was not written.
+bool write_outputs(const Args& a, const pddl::core::Task& task, const pddl::validator::Plan& plan,
+                   const pddl::validator::CheckResult& result) {
+  using pddl::core::write_output_file;
+  pddl::core::set_phase("writing outputs");
   bool ok = true;
+  if (!a.json_out.empty()) {
+    nlohmann::json j = report_json(a, plan, result);
+    ok = report_write(write_output_file(a.json_out, [&](std::ostream& f) { f << j.dump(2) << '\n'; })) && ok;
+  }
   if (!a.trace_out.empty()) {
-    std::ofstream f(a.trace_out);
-    write_trace_csv(f, task, result);
-    if (!f) {
-      std::cerr << "validate: cannot write " << a.trace_out << '\n';
-      ok = false;
-    }
+    auto csv = [&](std::ostream& f) { pddl::validator::write_trace_csv(f, task, result); };
+    ok = report_write(write_output_file(a.trace_out, csv)) && ok;
   }
-  if (!a.plot_out.empty()) {
-    std::vector<std::string> unknown;
-    std::vector<Series> series = plot_series(task, result, a.fluents, unknown);
-    for (const std::string& u : unknown) std::cerr << "validate: --fluents: no fluent named '" << u << "'\n";
-    if (series.empty()) std::cerr << "validate: nothing to plot (no fluent changes)\n";
-    const bool png = ends_with(a.plot_out, ".png");
-    const std::string svg_path = png ? a.plot_out + ".svg" : a.plot_out;
-    {
-      std::ofstream f(svg_path);
-      write_svg_plot(f, series,
-                     plot_options(result, std::string(result.report.valid ? "valid: " : "INVALID: ") + a.plan));
-      if (!f) {
-        std::cerr << "validate: cannot write " << svg_path << '\n';
-        return false;
-      }
-    }
-    if (png) {
-      std::string error;
-      if (!convert_svg_to_png(svg_path, a.plot_out, error)) {
-        std::cerr << "validate: " << error << " (the SVG is in " << svg_path << ")\n";
-        ok = false;
-      } else {
-        std::remove(svg_path.c_str());
-      }
-    }
-  }
+  if (!a.plot_out.empty()) ok = write_plot(a, task, result) && ok;
   return ok;
 }
 
-int run(const Args& a) {
+int stop_code(const char* where) {
+  pddl::core::StopReason why = pddl::core::stop_requested();
+  std::cerr << "validate: " << pddl::core::describe_stop(why) << " " << where << '\n';
+  return pddl::core::exit_code(why);
+}
+
+bool stopped() { return pddl::core::stop_requested() != pddl::core::StopReason::NONE; }
+
+pddl::validator::CheckOptions check_options(const Args& a) {
   using namespace pddl;
-  DiagnosticSink sink(a.strict);
-  core::LoadOptions lo;
-  lo.strict = a.strict;
-  lo.external_path = a.external_path;
-  std::optional<core::Task> task = core::load_task(a.domain, a.problem, lo, sink);
-  if (!task) {
-    sink.print(std::cerr);
-    return EXIT_INPUT;
-  }
-  DiagnosticSink plan_sink(a.strict);
-  std::optional<validator::Plan> plan = validator::read_plan_file(a.plan, plan_sink);
-  if (!plan) {
-    sink.print(std::cerr);
-    plan_sink.print(std::cerr);
-    return EXIT_INPUT;
-  }
   validator::CheckOptions opt = a.check;
   static const std::map<std::string, core::IntegratorKind> kinds = {
       {"auto", core::IntegratorKind::AUTO},   {"exact", core::IntegratorKind::EXACT},
@@ -107,51 +128,72 @@ int run(const Args& a) {
   opt.ordering = a.ordering == "val" ? core::Ordering::VAL : core::Ordering::SEQUENTIAL;
   if (a.val_slack) opt.slack = core::tol::kValSlack;
   opt.record_trace = !a.trace_out.empty() || !a.plot_out.empty();
+  return opt;
+}
 
-  validator::CheckResult result = validator::check_plan(*task, *plan, opt, plan_sink);
+int run(Args& a) {
+  using namespace pddl;
+  std::string clash = core::check_output_paths(
+      {{"domain", a.domain}, {"problem", a.problem}, {"plan", a.plan}},
+      {{"--json", a.json_out}, {"--trace", a.trace_out}, {"--plot", a.plot_out}});
+  if (!clash.empty()) {
+    std::cerr << "validate: " << clash << '\n';
+    return EXIT_USAGE;
+  }
+  a.check = check_options(a);
+  DiagnosticSink sink(a.strict);
+  core::LoadOptions lo;
+  lo.strict = a.strict;
+  lo.external_path = a.external_path;
+  lo.allow_external = !a.no_external;
+  std::optional<core::Task> task = core::load_task(a.domain, a.problem, lo, sink);
+  if (stopped()) return stop_code("while loading");
+  if (!task) {
+    sink.print(std::cerr);
+    return EXIT_INPUT;
+  }
+  core::set_phase("reading the plan");
+  DiagnosticSink plan_sink(a.strict);
+  std::optional<validator::Plan> plan = validator::read_plan_file(a.plan, plan_sink);
+  if (!plan) {
+    sink.print(std::cerr);
+    plan_sink.print(std::cerr);
+    return EXIT_INPUT;
+  }
+  if (std::string why = validator::step_size_error(*plan, a.check); !why.empty()) {
+    std::cerr << "validate: " << why << '\n';
+    return EXIT_USAGE;
+  }
+  core::set_phase("replaying the plan");
+  validator::CheckResult result = validator::check_plan(*task, *plan, a.check, plan_sink);
+  if (stopped()) return stop_code("while replaying the plan");
   result.report.plan_file = a.plan;
   sink.print(std::cerr);
   plan_sink.print(std::cerr);
   std::cout << validator::render_text(result.report, a.verbose);
-  if (!a.json_out.empty()) {
-    std::ofstream f(a.json_out);
-    nlohmann::json j = validator::to_json(result.report);
-    j["exit_code"] = result.exit_code;
-    j["domain"] = a.domain;
-    j["problem"] = a.problem;
-    nlohmann::json steps = nlohmann::json::array();
-    for (const validator::PlanStep& st : plan->steps) {
-      nlohmann::json s = {{"time", st.time}, {"action", st.action}, {"line", st.loc.line}};
-      if (st.duration) s["duration"] = *st.duration;
-      steps.push_back(std::move(s));
-    }
-    j["steps"] = std::move(steps);
-    j["plan_end"] = plan->end_time ? nlohmann::json(*plan->end_time) : nlohmann::json(nullptr);
-    j["goal_at_plan_end"] = result.goal_at_plan_end ? nlohmann::json(*result.goal_at_plan_end)
-                                                    : nlohmann::json(nullptr);
-    f << j.dump(2) << '\n';
-    if (!f) std::cerr << "validate: cannot write " << a.json_out << '\n';
-  }
-  (void)write_outputs(a, *task, result);  // messages printed; the verdict stands
-  return result.exit_code;
+  bool written = write_outputs(a, *task, *plan, result);
+  if (stopped()) return stop_code("while writing outputs");
+  return written ? result.exit_code : EXIT_WRITE_FAILED;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  namespace cli = pddl::cli;
   Args a;
+  pddl::core::RunLimits limits;
   CLI::App app{"Check a PDDL+ plan in continuous time (VAL's reading of plans)"};
   app.add_option("domain", a.domain, "PDDL+ domain file")->required();
   app.add_option("problem", a.problem, "PDDL+ problem file")->required();
   app.add_option("plan", a.plan, "plan file (VAL, ENHSP, UPMurphi/DiNo, Nyx or sequential)")->required();
   app.add_option("--step", a.check.step,
                  "longest stretch between checks of events, invariants, constraints (s)")
-      ->check(CLI::PositiveNumber)->capture_default_str();
+      ->check(cli::positive())->capture_default_str();
   app.add_option("--tolerance,-t", a.check.tolerance,
                  "steps closer than this are one happening (VAL's -t, s)")
-      ->check(CLI::NonNegativeNumber)->capture_default_str();
+      ->check(cli::non_negative())->capture_default_str();
   app.add_option("--slack", a.check.slack, "comparison slack (0 = exact)")
-      ->check(CLI::NonNegativeNumber)->capture_default_str();
+      ->check(cli::non_negative())->capture_default_str();
   app.add_flag("--val-slack", a.val_slack, "compare with VAL's fixed slack of 1e-4");
   app.add_option("--integrator", a.integrator, "auto (exact where polynomial, else Dormand-Prince) | exact | dp | rk4 | euler")
       ->check(CLI::IsMember({"auto", "exact", "dp", "rk4", "euler"}))->capture_default_str();
@@ -161,14 +203,14 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"val", "sequential"}))->capture_default_str();
   app.add_option("--horizon", a.check.horizon,
                  "no step may happen (or durative action end) after this time (s); 0 = none")
-      ->check(CLI::NonNegativeNumber)->capture_default_str();
+      ->check(cli::non_negative())->capture_default_str();
   app.add_option("--wait", a.check.wait,
                  "let this much time pass after the last step before checking the goal (s)")
-      ->check(CLI::NonNegativeNumber)->capture_default_str();
+      ->check(cli::non_negative())->capture_default_str();
   app.add_option("--discretise", a.check.discretise,
                  "compare with a discretised planner: events and conditions only at multiples of this "
                  "step (s), which is also the rk4/euler step (0 = continuous time)")
-      ->check(CLI::NonNegativeNumber)->capture_default_str();
+      ->check(cli::non_negative())->capture_default_str();
   app.add_flag("!--allow-initial-events", a.check.check_initial_events,
                "fire events enabled in the initial state (ENHSP) instead of rejecting the plan (VAL)");
   app.add_flag("--end-time", a.check.use_end_time,
@@ -176,12 +218,17 @@ int main(int argc, char** argv) {
   app.add_option("--json", a.json_out, "write the full report as JSON to FILE");
   app.add_option("--trace", a.trace_out, "write every fluent over time as CSV to FILE");
   app.add_option("--trace-step", a.check.trace_step, "sampling interval of --trace and --plot (s)")
-      ->check(CLI::PositiveNumber)->capture_default_str();
+      ->check(cli::positive())->capture_default_str();
   app.add_option("--plot", a.plot_out, "draw fluents against time to FILE (.svg, or .png via rsvg-convert)");
   app.add_option("--fluents", a.fluents, "fluents to plot, comma separated (default: all that change)")
       ->delimiter(',');
   app.add_flag("--verbose,-v", a.verbose, "list every happening");
   app.add_flag("--strict", a.strict, "tolerated untidy PDDL becomes an error");
   app.add_option("--external-path", a.external_path, "directory to search for external-function libraries");
-  return pddl::parse_and_run(app, argc, argv, "validate", [&] { return run(a); });
+  app.add_flag("--no-external", a.no_external, "refuse to load external-function libraries (no code is run)");
+  app.add_option("--time-limit", limits.time_limit_s, "seconds of wall-clock time for the whole run")
+      ->check(cli::time_limit());
+  app.add_option("--memory-limit", limits.memory_limit_mb, "MB of resident memory for the whole run")
+      ->check(cli::memory_limit());
+  return pddl::parse_and_run(app, argc, argv, "validate", limits, [&] { return run(a); });
 }

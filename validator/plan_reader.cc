@@ -4,11 +4,11 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <tuple>
 #include <utility>
 #include <vector>
+
+#include "core/load/input_file.h"
 
 namespace pddl::validator {
 namespace {
@@ -240,7 +240,18 @@ class LineParser {
     if (ec != std::errc() || end == r.data() + skip || !std::isfinite(value)) {
       return fail("expected a number for the " + what);
     }
-    pos_ += static_cast<std::size_t>(end - r.data());
+    std::size_t length = static_cast<std::size_t>(end - r.data());
+    // `0,000:` is a time written with a decimal comma, not a time and a name.
+    if (length < r.size() && r[length] == ',' && length + 1 < r.size() && is_digit(r[length + 1])) {
+      std::size_t stop = length + 1;
+      while (stop < r.size() && is_digit(r[stop])) ++stop;
+      std::string written(r.substr(0, stop));
+      std::string meant = written;
+      meant[length] = '.';
+      return fail("malformed " + what + " '" + written + "': the decimal separator is '.', not ',' (write '" +
+                  meant + "')");
+    }
+    pos_ += length;
     return value;
   }
 
@@ -408,14 +419,9 @@ std::optional<Plan> read_plan(std::string_view text, const std::string& file,
 }
 
 std::optional<Plan> read_plan_file(const std::string& path, DiagnosticSink& sink) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    sink.error({path, 0, 0}, "cannot open plan file");
-    return std::nullopt;
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return read_plan(text.str(), path, sink);
+  std::optional<std::string> text = core::read_input_file(path, "plan", sink);
+  if (!text) return std::nullopt;
+  return read_plan(*text, path, sink);
 }
 
 }  // namespace pddl::validator

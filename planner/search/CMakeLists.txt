@@ -6,4 +6,5 @@ add_library(pddl_planner_search
   search.cc
 )
 target_include_directories(pddl_planner_search PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${XXHASH_INCLUDE_DIR})
-target_link_libraries(pddl_planner_search PUBLIC pddl_planner_heuristics pddl_planner_analysis pddl_core_sim)
+target_link_libraries(pddl_planner_search PUBLIC pddl_planner_heuristics pddl_planner_analysis pddl_core_sim
+  pddl_core_run_limits)

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "core/load/run_limits.h"
 #include "planner/analysis/safe_levels.h"
 #include "planner/search/state_registry.h"
 #include "planner/analysis/time_shift.h"
@@ -23,6 +24,7 @@ const char* to_string(SearchStatus s) {
     case SearchStatus::TIME_LIMIT: return "time limit";
     case SearchStatus::MEMORY_LIMIT: return "memory limit";
     case SearchStatus::INITIAL_STATE_INVALID: return "initial state invalid";
+    case SearchStatus::INTERRUPTED: return "interrupted";
   }
   return "?";
 }
@@ -211,6 +213,13 @@ void Search::consider(std::int32_t parent, const Label& label, const core::State
 }
 
 bool Search::out_of_budget(SearchResult& result) {
+  // The whole run's limits and signals (core/load/run_limits.h): one atomic load.
+  switch (core::stop_requested()) {
+    case core::StopReason::NONE: break;
+    case core::StopReason::TIME_LIMIT: result.status = SearchStatus::TIME_LIMIT; return true;
+    case core::StopReason::MEMORY_LIMIT: result.status = SearchStatus::MEMORY_LIMIT; return true;
+    case core::StopReason::SIGNAL: result.status = SearchStatus::INTERRUPTED; return true;
+  }
   if ((stats_.expanded & 255) != 0) return false;
   double t = elapsed();
   if (t > options_.time_limit) {

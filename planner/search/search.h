@@ -48,6 +48,7 @@ struct SearchOptions {
 
 enum class SearchStatus : std::uint8_t {
   SOLVED, UNSOLVABLE, TIME_LIMIT, MEMORY_LIMIT, INITIAL_STATE_INVALID,
+  INTERRUPTED,  // SIGINT/SIGTERM (core/load/run_limits.h)
 };
 
 const char* to_string(SearchStatus s);

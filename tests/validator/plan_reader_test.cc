@@ -298,7 +298,25 @@ TEST(PlanReaderErrors, SeveralErrorsPerFileThenGivesUp) {
 TEST(PlanReaderErrors, MissingFile) {
   DiagnosticSink sink;
   EXPECT_FALSE(read_plan_file("/nonexistent/plan.txt", sink));
-  EXPECT_EQ(messages(sink), "/nonexistent/plan.txt: error: cannot open plan file\n");
+  EXPECT_EQ(messages(sink), "/nonexistent/plan.txt: error: cannot open plan file: No such file or directory\n");
+}
+
+TEST(PlanReaderErrors, DecimalCommaIsNamed) {
+  DiagnosticSink sink;
+  EXPECT_FALSE(read("0,000: (a)\n", sink));
+  EXPECT_EQ(messages(sink), "plan.txt:1:1: error: malformed time '0,000': the decimal separator is '.', not ',' "
+                            "(write '0.000')\n");
+  DiagnosticSink bracket;
+  EXPECT_FALSE(read("0.000: (a) [1,5]\n", bracket));
+  EXPECT_EQ(messages(bracket), "plan.txt:1:13: error: malformed duration '1,5': the decimal separator is '.', "
+                               "not ',' (write '1.5')\n");
+}
+
+TEST(PlanReaderErrors, ControlBytesAreEscapedAndLongTextIsCut) {
+  DiagnosticSink sink;
+  EXPECT_FALSE(read(std::string("0.000: (a) \0\x1b[2J", 16) + std::string(500, 'z') + "\n", sink));
+  EXPECT_EQ(messages(sink), "plan.txt:1:12: error: unexpected '\\x00\\x1b[2J" + std::string(55, 'z') +
+                                "...' after the action\n");
 }
 
 // Every prefix of a text holding each construct: read or rejected, never a crash.
