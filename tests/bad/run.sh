@@ -24,7 +24,9 @@ cases=$src/tests/bad/cases
 failed=0 passed=0
 contains_in_order() {  # contains_in_order EXPECTED_FILE ACTUAL_FILE
   local pos=0 line rest found
-  rest=$(cat "$2")
+  # Only the first 200 KB: bash's pattern removal is slow on a huge output
+  # (a tool that echoes a 10 MB token must fail its case, not stall it).
+  rest=$(head -c 200000 "$2")
   while IFS= read -r line || [ -n "$line" ]; do
     [ -z "$line" ] && continue
     line=${line//\$D/$D}

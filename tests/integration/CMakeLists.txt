@@ -36,3 +36,9 @@ endforeach()
 if(NOT known_rows)
   message(FATAL_ERROR "no test rows read from problems/known-answers.tsv")
 endif()
+
+# The tools as processes: limits over the whole run, signals, stdout.
+pddl_add_test(integration_limits_test SOURCES limits_test.cc LIBS)
+add_dependencies(integration_limits_test planner validate rover_power)
+target_compile_definitions(integration_limits_test PRIVATE
+  PLANNER_EXE="$<TARGET_FILE:planner>" VALIDATE_EXE="$<TARGET_FILE:validate>")
