@@ -39,6 +39,7 @@ struct Spawn {
   int signal = 0;                         // sent after signal_after seconds
   double signal_after = 0.0;
   long address_space_mb = 0;              // RLIMIT_AS of the child, 0 = none
+  long file_size_bytes = 0;               // RLIMIT_FSIZE of the child (writes fail), 0 = none
 };
 
 fs::path work_dir() {
@@ -69,6 +70,11 @@ Child run(const Spawn& s) {
     if (s.address_space_mb > 0) {
       rlimit r{static_cast<rlim_t>(s.address_space_mb) << 20, static_cast<rlim_t>(s.address_space_mb) << 20};
       setrlimit(RLIMIT_AS, &r);
+    }
+    if (s.file_size_bytes > 0) {
+      signal(SIGXFSZ, SIG_IGN);  // a write past the limit fails with EFBIG instead
+      rlimit r{static_cast<rlim_t>(s.file_size_bytes), static_cast<rlim_t>(s.file_size_bytes)};
+      setrlimit(RLIMIT_FSIZE, &r);
     }
     std::vector<char*> argv;
     for (const std::string& a : s.args) argv.push_back(const_cast<char*>(a.c_str()));
@@ -137,9 +143,10 @@ TEST(Limits, AFailedAllocationUnderAMemoryLimitIsThatLimit) {
 }
 
 TEST(Limits, TheFirstLimitReachedGivesTheCode) {
-  // Memory runs out long before a day has passed.
-  Child c = run({{PLANNER_EXE, TANK_DOMAIN, big_problem(50), "--memory-limit", "100", "--time-limit", "86400"}});
-  EXPECT_EQ(c.code, 6) << c.err;
+  // The deadline comes while the problem is read, long before the memory
+  // ceiling would (the whole problem takes about 2 GB).
+  Child c = run({{PLANNER_EXE, TANK_DOMAIN, big_problem(50), "--time-limit", "1", "--memory-limit", "150"}});
+  EXPECT_EQ(c.code, 5) << c.err;
 }
 
 TEST(Limits, ValidatorTimeLimitHoldsDuringTheReplay) {
@@ -189,6 +196,28 @@ TEST(Signals, SigtermWhileReadingEndsTheRun) {
   EXPECT_EQ(c.code, 8) << c.err;
   EXPECT_LT(c.seconds, 15.0) << c.err;
   EXPECT_NE(c.err.find("interrupted by SIGTERM"), std::string::npos) << c.err;
+}
+
+std::string read_file(const fs::path& p) {
+  std::ifstream f(p);
+  std::stringstream text;
+  text << f.rdbuf();
+  return text.str();
+}
+
+TEST(Outputs, AWriteThatFailsHalfwayKeepsTheOldFileWhole) {
+  // Files may not grow past 300 bytes: the JSON (about 1 KB) fails halfway.
+  fs::path json = work_dir() / "stats.json";
+  std::ofstream(json) << "{\"old\": true}\n";
+  Spawn s{{PLANNER_EXE, TANK_DOMAIN, TANK_PROBLEM, "--quiet", "--json", json.string()}};
+  s.file_size_bytes = 300;
+  Child c = run(s);
+  EXPECT_EQ(c.code, 9) << c.err;
+  EXPECT_NE(c.err.find("planner: cannot write '" + json.string() + "': File too large"), std::string::npos) << c.err;
+  EXPECT_EQ(read_file(json), "{\"old\": true}\n");
+  for (const auto& entry : fs::directory_iterator(work_dir())) {
+    EXPECT_EQ(entry.path().filename().string().find(".stats.json"), std::string::npos) << "left: " << entry.path();
+  }
 }
 
 TEST(Stdout, AClosedStdoutIsAFailedWrite) {
