@@ -33,6 +33,10 @@ add_subdirectory(core)
 add_subdirectory(domains)
 add_subdirectory(planner)
 add_subdirectory(validator)
+# The libFuzzer targets (parser, plan reader, replay) sit on top of the rest.
+if(PDDLPLUS_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 if(PDDLPLUS_TESTS)
   find_package(GTest REQUIRED)

@@ -24,7 +24,3 @@ target_include_directories(pddl_parser PUBLIC ${PROJECT_SOURCE_DIR}
 add_executable(pddl_parse tool/pddl_parse.cc)
 target_link_libraries(pddl_parse PRIVATE pddl_parser)
 
-# The fuzz target lives in fuzz/ but only exists on top of this library.
-if(PDDLPLUS_FUZZ)
-  add_subdirectory(${PROJECT_SOURCE_DIR}/fuzz ${PROJECT_BINARY_DIR}/fuzz)
-endif()

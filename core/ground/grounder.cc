@@ -473,9 +473,12 @@ class Grounder {
     };
     auto [atom_ids, atom_map] = order(atoms_, atom_used);
     auto [var_ids, var_map] = order(numvars_, var_used);
+    // Named references: clang 14 (the fuzz build) cannot capture structured bindings.
+    const std::vector<int>& atom_remap = atom_map;
+    const std::vector<int>& var_remap = var_map;
     grounding::visit_ids(
-        task_, [&](AtomId& a) { a = AtomId(atom_map[a.index()]); },
-        [&](NumVarId& v) { v = NumVarId(var_map[v.index()]); });
+        task_, [&](AtomId& a) { a = AtomId(atom_remap[a.index()]); },
+        [&](NumVarId& v) { v = NumVarId(var_remap[v.index()]); });
     for (int id : atom_ids) {
       const Key& k = atoms_.key(id);
       task_.atom_names.push_back(name_of(symbols_.predicates[static_cast<std::size_t>(k.symbol)].name, k));
