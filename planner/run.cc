@@ -1,11 +1,10 @@
 #include "planner/run.h"
 
-#include "planner/analysis/task_bounds.h"
-
 #include <cmath>
-#include <limits>
 #include <functional>
+#include <limits>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <ostream>
 #include <sstream>
 
@@ -14,6 +13,7 @@
 #include "core/load/output_file.h"
 #include "core/load/run_limits.h"
 #include "core/task/tolerance.h"
+#include "planner/analysis/task_facts.h"
 #include "planner/heuristics/heuristic.h"
 #include "planner/output/plan_report.h"
 #include "planner/output/plan_writer.h"
@@ -28,7 +28,9 @@ void print_statistics(std::ostream& err, const SearchResult& r, double dt) {
       << "; expanded " << s.expanded << ", generated " << s.generated << ", stored "
       << s.stored_states << ", dominated " << s.dominated << ", dead ends " << s.dead_ends << "\n";
   err << "[search] " << s.search_seconds << " s, peak memory " << s.peak_rss_kb / 1024 << " MB, "
-      << "registry " << s.registry_bytes / 1024 << " KB\n";
+      << "registry " << s.registry_bytes / 1024 << " KB";
+  if (s.stored_states > 0) err << " (" << s.registry_bytes / s.stored_states << " bytes a stored state)";
+  err << "\n";
   if (s.omission_probability > 0.0) {
     err << "[search] hash compaction: the chance that two different states were merged is at most "
         << s.omission_probability << "; the optimality claim holds only if none were\n";
@@ -61,6 +63,8 @@ nlohmann::json statistics_json(const SearchResult& r) {
   return j;
 }
 
+bool stopped() { return core::stop_requested() != core::StopReason::NONE; }
+
 // A file the user asked for; false (with the message) if it was not written.
 bool write_requested(std::ostream& err, const std::string& path,
                      const std::function<void(std::ostream&)>& fill) {
@@ -73,18 +77,206 @@ bool write_requested(std::ostream& err, const std::string& path,
 // so, print the best plan found so far if there is one (not checked in
 // continuous time: the run has no time left for it), and return the code.
 int report_stop(std::ostream& out, std::ostream& err, const core::Task& task, const SearchResult* r,
-                double epsilon) {
-  core::StopReason why = core::stop_requested();
+                const RunOptions& opt, const SearchOptions& so) {
+  const core::StopReason why = core::stop_requested();
   err << "planner: " << core::describe_stop(why) << '\n';
   if (r != nullptr && r->status == SearchStatus::SOLVED) {
     err << "planner: the best plan found so far (cost " << r->cost
         << ", not proven optimal, not checked in continuous time):\n";
-    write_plan(out, schedule_for_val(task, r->plan, epsilon), time_decimals(epsilon));
+    const std::vector<WrittenStep> steps = schedule_for_val(task, r->plan, opt.epsilon);
+    const std::optional<double> end =
+        so.wait_for_goal ? plan_end_after_waiting(steps, r->end_time, opt.epsilon) : std::nullopt;
+    write_plan(out, steps, time_decimals(opt.epsilon), end);
   }
   return core::exit_code(why);
 }
 
-bool stopped() { return core::stop_requested() != core::StopReason::NONE; }
+// What the search minimises, as a person reads it.
+std::string minimised(const core::Task& task) {
+  if (!task.metric) return "total time (the problem states no metric; DiNo and UPMurphi do the same)";
+  return std::string(task.metric->minimize ? "the metric" : "minus the metric (it is maximised)") +
+         " of the problem's :metric";
+}
+
+void print_no_plan(std::ostream& err, const SearchResult& r, const SearchOptions& so) {
+  err << "planner: no plan within the horizon of " << so.horizon << " s at dt " << so.dt
+      << " s (every reachable state was explored)\n";
+  std::size_t shown = 0;
+  for (const auto& [count, why] : r.stats.prune_reasons) {
+    if (shown++ == 3) break;
+    err << "planner:   " << count << " successors cut: " << why << '\n';
+  }
+  if (!so.wait_for_goal) {
+    err << "planner: with --goal-at-last-step the goal must hold at a happening, as VAL checks it; "
+           "without it, a goal that processes reach after the last action is a plan too\n";
+  }
+}
+
+// The exit code of a search that found no plan, with its message.
+int report_failure(std::ostream& err, const SearchResult& r, const SearchOptions& so) {
+  switch (r.status) {
+    case SearchStatus::TIME_LIMIT: err << "planner: time limit reached\n"; return EXIT_TIME_LIMIT;
+    case SearchStatus::MEMORY_LIMIT: err << "planner: memory limit reached\n"; return EXIT_MEMORY_LIMIT;
+    case SearchStatus::INITIAL_STATE_INVALID:
+      err << "planner: the initial state is invalid: " << r.initial_violation << '\n';
+      return EXIT_UNSOLVABLE;
+    default: print_no_plan(err, r, so); return EXIT_UNSOLVABLE;
+  }
+}
+
+// One search at step so.dt; nullopt for an unknown heuristic name.
+std::optional<SearchResult> search_round(const core::Task& task, const TaskFacts& facts, const RunOptions& opt,
+                                         const SearchOptions& so, const std::string& hname, nlohmann::json& jr,
+                                         std::ostream& err) {
+  core::SimOptions sim_options;
+  sim_options.ordering = core::Ordering::SEQUENTIAL;
+  // Looser than the validator's error control (core/task/tolerance.h).
+  sim_options.integration.rtol = core::tol::kPlannerAdaptiveRtol;
+  sim_options.integration.atol = core::tol::kPlannerAdaptiveRtol;
+  core::Simulator sim(task, sim_options);
+  HeuristicOptions ho{so.dt, so.horizon, !task.metric || task.metric->minimize};
+  core::set_phase("heuristic set-up");
+  std::unique_ptr<Heuristic> h = make_heuristic(hname, task, facts, ho);
+  if (!h) {
+    err << "planner: unknown heuristic '" << hname << "' (auto, blind, trr, progress, goal-count)\n";
+    return std::nullopt;
+  }
+  if (stopped()) return SearchResult{};  // the caller reports the stop
+  if (!opt.quiet) {
+    err << "[search] minimising " << minimised(task) << "\n";
+    err << "[search] " << (opt.satisficing ? "greedy best-first" : "A*") << " with " << h->name() << ", dt "
+        << so.dt << " s, horizon " << so.horizon << " s; metric increments "
+        << (facts.metric_nonnegative ? "proven non-negative" : "not proven non-negative, checked on every transition")
+        << "\n";
+  }
+  core::set_phase("search");
+  SearchResult r = search(task, sim, facts, *h, so);
+  if (!opt.quiet) print_statistics(err, r, so.dt);
+  // The search's own memory check (it counts the registry's next doubling)
+  // is the run's memory limit too.
+  if (r.status == SearchStatus::MEMORY_LIMIT) core::request_stop(core::StopReason::MEMORY_LIMIT);
+  jr = statistics_json(r);
+  jr["dt"] = so.dt;
+  jr["heuristic"] = h->name();
+  jr["minimised"] = minimised(task);
+  return r;
+}
+
+// The written plan replayed in continuous time, in VAL's reading. A goal
+// reached by waiting is checked at the plan's end, `end` (in: the search's
+// goal time; out: the end that holds): the written steps sit up to a few
+// epsilons after the search's instants, so the goal may come as much later.
+bool check_plan(const core::Task& task, const RunOptions& opt, const SearchOptions& so, double& end,
+                std::vector<WrittenStep>& steps, nlohmann::json& jr, std::ostream& err) {
+  core::SimOptions vo;
+  vo.ordering = core::Ordering::VAL;
+  vo.scan_step = opt.validate_scan;
+  if (!so.wait_for_goal) end = std::numeric_limits<double>::quiet_NaN();
+  core::set_phase("plan check");
+  const int moves = 20 * (static_cast<int>(steps.size()) + 1);
+  core::ReplayResult check = fit_to_val(task, steps, vo, opt.epsilon, moves, end);
+  double shift = 0.0;
+  for (const WrittenStep& w : steps) shift = std::max(shift, w.time - w.instant);
+  for (int k = 1; !check.valid() && check.outcome.ok() && so.wait_for_goal && k * opt.epsilon <= shift + opt.epsilon;
+       ++k) {
+    check = fit_to_val(task, steps, vo, opt.epsilon, moves, end + k * opt.epsilon);
+    if (check.valid()) end += k * opt.epsilon;
+  }
+  const bool valid = check.valid();
+  std::string why = !check.outcome.ok() ? core::describe(task, check.outcome)
+                    : check.goal_reached ? "" : "the goal does not hold after the last step";
+  jr["validation"] = {{"valid", valid}, {"metric", check.metric}, {"message", why}};
+  if (!opt.quiet) {
+    err << "[check] continuous-time replay (VAL reading, exact/adaptive integration): "
+        << (valid ? "plan valid" : "plan INVALID: " + why) << ", metric " << check.metric << '\n';
+  }
+  return valid;
+}
+
+// Stdout, --plan-out, --report; false if --plan-out could not be written.
+bool write_outputs(const core::Task& task, const TaskFacts& facts, const RunOptions& opt, const SearchOptions& so,
+                   double goal_time, const std::vector<WrittenStep>& steps, nlohmann::json& jr,
+                   std::ostream& out, std::ostream& err) {
+  jr["plan"] = nlohmann::json::array();
+  for (const WrittenStep& w : steps) {
+    nlohmann::json js = {{"time", w.time}, {"action", w.name}};
+    if (w.duration) js["duration"] = *w.duration;
+    jr["plan"].push_back(js);
+  }
+  const int decimals = time_decimals(opt.epsilon);
+  // Where the goal holds only after waiting past the last happening, the
+  // plan says where it ends, in a comment that VAL skips.
+  const std::optional<double> end =
+      so.wait_for_goal ? plan_end_after_waiting(steps, goal_time, opt.epsilon) : std::nullopt;
+  if (end) {
+    jr["plan_end"] = *end;
+    err << "[plan] the goal holds only after waiting until t=" << *end
+        << ": the plan ends with '; t: @PlanEND', which `validate` reads; VAL checks the goal at the last step "
+           "and rejects such a plan\n";
+  }
+  write_plan(out, steps, decimals, end);
+  const bool written = opt.plan_out.empty() || write_requested(err, opt.plan_out, [&](std::ostream& f) {
+                         write_plan(f, steps, decimals, end);
+                       });
+  if (opt.report) {
+    core::set_phase("report");
+    core::SimOptions vo;
+    vo.ordering = core::Ordering::VAL;
+    vo.scan_step = opt.validate_scan;
+    print_plan_report(out, make_plan_report(task, to_resolved(steps), vo, opt.epsilon, so.dt,
+                                            facts.bounds.clock_rate));
+  }
+  return written;
+}
+
+// Search, write for VAL, check; with --refine, halve dt while the check
+// fails. Returns the exit code.
+int plan(const core::Task& task, const TaskFacts& facts, const RunOptions& opt, nlohmann::json& json,
+         std::ostream& out, std::ostream& err) {
+  SearchOptions so = opt.search;
+  so.mode = opt.satisficing ? SearchMode::SATISFICING : SearchMode::OPTIMAL;
+  if (!opt.quiet) so.progress = [&err](const std::string& line) { err << line << '\n'; };
+  so.stop = []() -> std::optional<SearchStatus> {
+    switch (core::stop_requested()) {
+      case core::StopReason::NONE: return std::nullopt;
+      case core::StopReason::TIME_LIMIT: return SearchStatus::TIME_LIMIT;
+      case core::StopReason::MEMORY_LIMIT: return SearchStatus::MEMORY_LIMIT;
+      case core::StopReason::SIGNAL: return SearchStatus::INTERRUPTED;
+    }
+    return std::nullopt;
+  };
+  const std::string hname = !opt.heuristic.empty() ? opt.heuristic : (opt.satisficing ? "goal-count" : "auto");
+  for (int round = 0; round <= opt.refine; ++round) {
+    nlohmann::json jr;
+    std::optional<SearchResult> r = search_round(task, facts, opt, so, hname, jr, err);
+    if (!r) return EXIT_USAGE;
+    if (stopped()) {
+      json["rounds"].push_back(jr);
+      return report_stop(out, err, task, &*r, opt, so);
+    }
+    if (r->status != SearchStatus::SOLVED) {
+      json["rounds"].push_back(jr);
+      return report_failure(err, *r, so);
+    }
+    std::vector<WrittenStep> steps = schedule_for_val(task, r->plan, opt.epsilon);
+    double end = r->end_time;
+    const bool valid = opt.no_validate || check_plan(task, opt, so, end, steps, jr, err);
+    if (stopped()) {
+      json["rounds"].push_back(jr);
+      return report_stop(out, err, task, &*r, opt, so);
+    }
+    if (!valid && round < opt.refine) {
+      json["rounds"].push_back(jr);
+      so.dt /= 2;
+      err << "[refine] searching again with dt " << so.dt << " s\n";
+      continue;
+    }
+    const bool written = write_outputs(task, facts, opt, so, end, steps, jr, out, err);
+    json["rounds"].push_back(jr);
+    return !written ? EXIT_WRITE_FAILED : valid ? EXIT_SOLVED : EXIT_PLAN_INVALID;
+  }
+  return EXIT_UNSOLVABLE;
+}
 
 }  // namespace
 
@@ -116,135 +308,16 @@ int run(const RunOptions& opt, std::ostream& out, std::ostream& err) {
         << " events, " << task.atom_names.size() << " atoms, " << task.numvar_names.size()
         << " fluents (parse " << ls.parse_seconds << " s, ground " << ls.grounding.seconds << " s)\n";
   }
-
-  nlohmann::json json = {{"domain", opt.domain}, {"problem", opt.problem}, {"rounds", nlohmann::json::array()}};
-  SearchOptions so = opt.search;
-  so.mode = opt.satisficing ? SearchMode::SATISFICING : SearchMode::OPTIMAL;
-  so.dominance = !opt.no_dominance;
-  if (!opt.quiet) so.progress = [&err](const std::string& line) { err << line << '\n'; };
-  std::string hname = !opt.heuristic.empty() ? opt.heuristic : (opt.satisficing ? "goal-count" : "auto");
-  int code = EXIT_UNSOLVABLE;
-
-  for (int round = 0; round <= opt.refine; ++round) {
-    core::SimOptions sim_options;
-    sim_options.ordering = core::Ordering::SEQUENTIAL;
-    // Looser than the validator's error control (core/task/tolerance.h).
-    sim_options.integration.rtol = core::tol::kPlannerAdaptiveRtol;
-    sim_options.integration.atol = core::tol::kPlannerAdaptiveRtol;
-    core::Simulator sim(task, sim_options);
-    HeuristicOptions ho{so.dt, so.horizon, !task.metric || task.metric->minimize};
-    core::set_phase("heuristic set-up");
-    std::unique_ptr<Heuristic> h = make_heuristic(hname, task, ho);
-    if (stopped()) return report_stop(out, err, task, nullptr, opt.epsilon);
-    if (!h) {
-      err << "planner: unknown heuristic '" << hname << "' (auto, blind, trr, progress, goal-count)\n";
-      return EXIT_USAGE;
-    }
-    if (!opt.quiet) {
-      err << "[search] " << (opt.satisficing ? "greedy best-first" : "A*") << " with " << h->name()
-          << ", dt " << so.dt << " s, horizon " << so.horizon << " s; metric increments "
-          << (metric_increments_nonnegative(task, so.horizon) ? "proven non-negative"
-                                                               : "not proven non-negative, checked on every transition")
-          << "\n";
-    }
-    core::set_phase("search");
-    SearchResult r = search(task, sim, *h, so);
-    if (!opt.quiet) print_statistics(err, r, so.dt);
-    nlohmann::json jr = statistics_json(r);
-    jr["dt"] = so.dt;
-    jr["heuristic"] = h->name();
-    // The search's own memory check (it counts the registry's next
-    // doubling) is the run's memory limit too.
-    if (r.status == SearchStatus::MEMORY_LIMIT) core::request_stop(core::StopReason::MEMORY_LIMIT);
-    if (stopped()) {
-      json["rounds"].push_back(jr);
-      code = report_stop(out, err, task, &r, opt.epsilon);
-      break;
-    }
-
-    if (r.status != SearchStatus::SOLVED) {
-      json["rounds"].push_back(jr);
-      switch (r.status) {
-        case SearchStatus::TIME_LIMIT: err << "planner: time limit reached\n"; code = EXIT_TIME_LIMIT; break;
-        case SearchStatus::MEMORY_LIMIT: err << "planner: memory limit reached\n"; code = EXIT_MEMORY_LIMIT; break;
-        case SearchStatus::INITIAL_STATE_INVALID:
-          err << "planner: the initial state is invalid: " << r.initial_violation << '\n';
-          code = EXIT_UNSOLVABLE;
-          break;
-        default: {
-          err << "planner: no plan within the horizon of " << so.horizon << " s at dt " << so.dt
-              << " s (every reachable state was explored)\n";
-          std::size_t shown = 0;
-          for (const auto& [count, why] : r.stats.prune_reasons) {
-            if (shown++ == 3) break;
-            err << "planner:   " << count << " successors cut: " << why << '\n';
-          }
-          if (!so.wait_for_goal) {
-            err << "planner: the goal must hold at a happening, as VAL checks it; --wait-for-goal "
-                   "also accepts a goal that processes reach after the last action\n";
-          }
-          code = EXIT_UNSOLVABLE;
-        }
-      }
-      break;
-    }
-
-    std::vector<WrittenStep> steps = schedule_for_val(task, r.plan, opt.epsilon);
-    bool valid = true;
-    if (!opt.no_validate) {
-      core::SimOptions vo;
-      vo.ordering = core::Ordering::VAL;
-      vo.scan_step = opt.validate_scan;
-      // With --wait-for-goal the goal is checked at the plan's end time, as
-      // `validate --end-time` does; otherwise at the last happening (VAL).
-      double end = so.wait_for_goal ? r.end_time : std::numeric_limits<double>::quiet_NaN();
-      core::set_phase("plan check");
-      core::ReplayResult check =
-          fit_to_val(task, steps, vo, opt.epsilon, 20 * (static_cast<int>(steps.size()) + 1), end);
-      if (stopped()) {
-        json["rounds"].push_back(jr);
-        code = report_stop(out, err, task, &r, opt.epsilon);
-        break;
-      }
-      valid = check.valid();
-      std::string why = !check.outcome.ok() ? core::describe(task, check.outcome)
-                        : check.goal_reached ? "" : "the goal does not hold after the last step";
-      jr["validation"] = {{"valid", valid}, {"metric", check.metric}, {"message", why}};
-      if (!opt.quiet) {
-        err << "[check] continuous-time replay (VAL reading, exact/adaptive integration): "
-            << (valid ? "plan valid" : "plan INVALID: " + why) << ", metric " << check.metric << '\n';
-      }
-      if (!valid && round < opt.refine) {
-        json["rounds"].push_back(jr);
-        so.dt /= 2;
-        err << "[refine] searching again with dt " << so.dt << " s\n";
-        continue;
-      }
-    }
-    jr["plan"] = nlohmann::json::array();
-    for (const WrittenStep& w : steps) {
-      nlohmann::json js = {{"time", w.time}, {"action", w.name}};
-      if (w.duration) js["duration"] = *w.duration;
-      jr["plan"].push_back(js);
-    }
-    json["rounds"].push_back(jr);
-    int decimals = time_decimals(opt.epsilon);
-    write_plan(out, steps, decimals);
-    if (so.wait_for_goal) {
-      out << "; the goal holds at t=" << r.end_time << " after waiting (validate --end-time " << r.end_time << ")\n";
-    }
-    bool written = opt.plan_out.empty() ||
-                   write_requested(err, opt.plan_out, [&](std::ostream& f) { write_plan(f, steps, decimals); });
-    if (opt.report) {
-      core::set_phase("report");
-      core::SimOptions vo;
-      vo.ordering = core::Ordering::VAL;
-      vo.scan_step = opt.validate_scan;
-      print_plan_report(out, make_plan_report(task, to_resolved(steps), vo, opt.epsilon, so.dt));
-    }
-    code = !written ? EXIT_WRITE_FAILED : valid ? EXIT_SOLVED : EXIT_PLAN_INVALID;
-    break;
+  // Everything the planner proves about the task, once for every round.
+  core::set_phase("task analysis");
+  const TaskFacts facts = analyse_task(task, {opt.search.horizon, !opt.no_dominance});
+  const std::vector<std::string> facts_lines = explain(task, facts);
+  if (opt.explain) {
+    for (const std::string& line : facts_lines) err << "[facts] " << line << '\n';
   }
+  nlohmann::json json = {{"domain", opt.domain}, {"problem", opt.problem}, {"rounds", nlohmann::json::array()},
+                         {"facts", facts_lines}};
+  int code = plan(task, facts, opt, json, out, err);
   if (!opt.json_out.empty()) {
     core::set_phase("writing the JSON");
     json["exit_code"] = code;

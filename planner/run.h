@@ -27,6 +27,7 @@ struct RunOptions {
   std::vector<std::string> external_path;
   bool no_external = false;  // refuse to load external-function libraries
   bool report = false;
+  bool explain = false;  // print what the analysis proved about the task (analysis/task_facts.h)
   bool quiet = false;
 };
 

@@ -90,6 +90,23 @@ struct Item {
   ast::SourceLocation loc;
 };
 
+// `; t: @PlanEND`, the plan end our planner declares in a comment: t.
+std::optional<double> declared_plan_end(std::string_view line) {
+  std::size_t i = 0;
+  while (i < line.size() && is_space(line[i])) ++i;
+  if (i >= line.size() || line[i] != ';') return std::nullopt;
+  std::string_view rest = line.substr(i + 1);
+  const std::size_t at = rest.find("@PlanEND");
+  const std::size_t colon = rest.find(':');
+  if (at == std::string_view::npos || colon == std::string_view::npos || colon > at) return std::nullopt;
+  const std::string number(trim(rest.substr(0, colon)));
+  if (number.empty() || !trim(rest.substr(colon + 1, at - colon - 1)).empty()) return std::nullopt;
+  char* stop = nullptr;
+  const double t = std::strtod(number.c_str(), &stop);
+  if (stop != number.c_str() + number.size() || !std::isfinite(t) || t < 0) return std::nullopt;
+  return t;
+}
+
 // `;` starts a comment, except inside brackets (LPG's `[D:1; C:0.1]`).
 std::string_view strip_comment(std::string_view line) {
   int depth = 0;
@@ -322,38 +339,36 @@ bool looks_like_planner_log(const std::vector<Line>& lines) {
   });
 }
 
-}  // namespace
-
-std::optional<Plan> read_plan(std::string_view text, const std::string& file,
-                              DiagnosticSink& sink) {
-  std::vector<Line> lines = split_lines(text);
-  std::size_t begin = 0, end = lines.size();
-  std::optional<std::pair<std::size_t, std::size_t>> section = enhsp_log_section(lines);
-  if (section) {
-    std::tie(begin, end) = *section;
-  } else if (looks_like_planner_log(lines)) {
-    sink.error({file, 0, 0},
-               "this looks like a planner log without a 'Found Plan:' section "
-               "(did the planner find a plan?)");
-    return std::nullopt;
-  }
-
+// The items of lines [begin, end), and the `; t: @PlanEND` comments among
+// them. Every malformed line is reported; nullopt after MAX_ERRORS.
+struct ReadItems {
   std::vector<Item> items;
+  std::optional<double> declared_end;
   std::size_t errors = 0;
+};
+
+std::optional<ReadItems> read_items(const std::vector<Line>& lines, std::size_t begin, std::size_t end,
+                                    const std::string& file, DiagnosticSink& sink) {
+  ReadItems r;
   for (std::size_t i = begin; i < end; ++i) {
+    if (auto t = declared_plan_end(lines[i].text)) r.declared_end = std::max(r.declared_end.value_or(*t), *t);
     LineParser parser(lines[i], file, sink);
     std::optional<Item> item = parser.parse();
     if (parser.failed()) {
-      if (++errors == MAX_ERRORS) {
+      if (++r.errors == MAX_ERRORS) {
         sink.note({file, lines[i].number, 0}, "too many errors; giving up on this plan");
         return std::nullopt;
       }
       continue;
     }
-    if (item) items.push_back(std::move(*item));
+    if (item) r.items.push_back(std::move(*item));
   }
+  return r;
+}
 
-  // A plan is timed or untimed throughout; a mixture is ambiguous.
+// A plan is timed or untimed throughout; a mixture is ambiguous (reported).
+// Sets `timed`; false on a mixture.
+bool one_timing(const std::vector<Item>& items, DiagnosticSink& sink, bool& timed) {
   const Item* first_timed = nullptr;
   const Item* first_untimed = nullptr;
   for (const Item& item : items) {
@@ -361,31 +376,35 @@ std::optional<Plan> read_plan(std::string_view text, const std::string& file,
     const Item*& first = item.time ? first_timed : first_untimed;
     if (!first) first = &item;
   }
-  if (first_timed && first_untimed) {
-    sink.error(first_untimed->loc, "plan step without a time, but the step at line " +
-                                       std::to_string(first_timed->loc.line) + " has one");
-    ++errors;
-  }
-  if (errors > 0) return std::nullopt;
+  timed = first_untimed == nullptr;
+  if (!first_timed || !first_untimed) return true;
+  sink.error(first_untimed->loc, "plan step without a time, but the step at line " +
+                                     std::to_string(first_timed->loc.line) + " has one");
+  return false;
+}
 
-  Plan plan;
-  plan.timed = first_untimed == nullptr;
+// What the items show of the dialect that wrote them.
+struct DialectHints {
   bool any_wait = false, any_bare = false, any_spaced = false;
+};
+
+// The steps, events and end of the plan, from well-formed items.
+void fill_plan(std::vector<Item>& items, DiagnosticSink& sink, Plan& plan, DialectHints& hints) {
   std::optional<double> plan_end, last_wait;
   double next_untimed = 0;
   for (Item& item : items) {
     if (item.time && !item.colon && !item.bare_name) {
       sink.tolerated(item.loc, "time without ':' after it");
     }
-    any_bare = any_bare || item.bare_name;
-    any_spaced = any_spaced || item.spaced_paren;
+    hints.any_bare = hints.any_bare || item.bare_name;
+    hints.any_spaced = hints.any_spaced || item.spaced_paren;
     switch (item.kind) {
       case ItemKind::WAIT:
-        any_wait = true;
+        hints.any_wait = true;
         last_wait = std::max(last_wait.value_or(*item.bracket), *item.bracket);
         break;
       case ItemKind::PLAN_END:
-        any_wait = true;
+        hints.any_wait = true;
         plan_end = std::max(plan_end.value_or(*item.time), *item.time);
         break;
       case ItemKind::EVENT:
@@ -401,20 +420,41 @@ std::optional<Plan> read_plan(std::string_view text, const std::string& file,
     }
   }
   plan.end_time = plan_end ? plan_end : last_wait;
+}
 
+std::string_view dialect_of(bool enhsp_log, const DialectHints& hints, const std::vector<Line>& lines,
+                            bool timed) {
+  if (enhsp_log) return DIALECT_ENHSP_LOG;
+  if (hints.any_wait) return DIALECT_ENHSP;
+  if (hints.any_bare) return DIALECT_NYX;
+  if (hints.any_spaced || has_upmurphi_header(lines)) return DIALECT_UPMURPHI;
+  return timed ? DIALECT_VAL : DIALECT_SEQUENTIAL;
+}
+
+}  // namespace
+
+std::optional<Plan> read_plan(std::string_view text, const std::string& file,
+                              DiagnosticSink& sink) {
+  std::vector<Line> lines = split_lines(text);
+  std::size_t begin = 0, end = lines.size();
+  std::optional<std::pair<std::size_t, std::size_t>> section = enhsp_log_section(lines);
   if (section) {
-    plan.dialect = DIALECT_ENHSP_LOG;
-  } else if (any_wait) {
-    plan.dialect = DIALECT_ENHSP;
-  } else if (any_bare) {
-    plan.dialect = DIALECT_NYX;
-  } else if (any_spaced || has_upmurphi_header(lines)) {
-    plan.dialect = DIALECT_UPMURPHI;
-  } else if (!plan.timed) {
-    plan.dialect = DIALECT_SEQUENTIAL;
-  } else {
-    plan.dialect = DIALECT_VAL;
+    std::tie(begin, end) = *section;
+  } else if (looks_like_planner_log(lines)) {
+    sink.error({file, 0, 0},
+               "this looks like a planner log without a 'Found Plan:' section "
+               "(did the planner find a plan?)");
+    return std::nullopt;
   }
+  std::optional<ReadItems> read = read_items(lines, begin, end, file, sink);
+  if (!read) return std::nullopt;
+  Plan plan;
+  const bool consistent = one_timing(read->items, sink, plan.timed);
+  if (read->errors > 0 || !consistent) return std::nullopt;
+  DialectHints hints;
+  fill_plan(read->items, sink, plan, hints);
+  plan.declared_end = read->declared_end;
+  plan.dialect = dialect_of(section.has_value(), hints, lines, plan.timed);
   return plan;
 }
 

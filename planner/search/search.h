@@ -1,54 +1,55 @@
-// Cost-optimal (A*) and satisficing (greedy best-first) search over the
-// discretised PDDL+ model of successors.h.
-//
-// The path cost is the change of the problem's metric (negated for
-// maximize). Every transition's increment is checked: A* is optimal only
-// when they are all non-negative. When one is negative the search notes it,
-// keeps going past the first goal as a branch and bound over the whole
-// space within the horizon, and returns the best plan it saw.
+// The planner's searches over the discretised PDDL+ model of successors.h:
+// their options, their result (status, plan, statistics), and search(),
+// which runs the one the options ask for (search_engine.h, best_first.h).
 #pragma once
 
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/sim/simulator.h"
 #include "core/task/task.h"
+#include "planner/analysis/task_facts.h"
 #include "planner/heuristics/heuristic.h"
-#include "planner/search/successors.h"
-#include "planner/analysis/variable_roles.h"
 
 namespace pddl::planner {
 
 enum class SearchMode : std::uint8_t { OPTIMAL, SATISFICING };
+
+enum class SearchStatus : std::uint8_t {
+  SOLVED, UNSOLVABLE, TIME_LIMIT, MEMORY_LIMIT, INITIAL_STATE_INVALID,
+  INTERRUPTED,  // SIGINT/SIGTERM (core/load/run_limits.h)
+};
 
 struct SearchOptions {
   SearchMode mode = SearchMode::OPTIMAL;
   double dt = 1.0;
   double horizon = 3600.0;
   double precision = 0.0;       // 0 = exact duplicate detection
-  bool dominance = true;        // use VarRole dominance (variable_roles.h)
   double time_limit = std::numeric_limits<double>::infinity();  // seconds of search
   std::size_t memory_limit_mb = 0;  // 0 = none
   double progress_interval = 5.0;   // seconds between progress lines
-  // VAL checks the goal at the plan's last happening, so by default a goal
-  // state counts only if the step into it was a snap (or a durative end
-  // falling on the tick): a goal that a process reaches while the plan just
-  // waits is not expressible in a VAL plan. true accepts such states too
-  // (ENHSP's @PlanEND reading); the plan then holds only with `validate
-  // --end-time`.
-  bool wait_for_goal = false;
+  // A goal that processes reach while the plan waits after its last step is
+  // a plan (ENHSP's @PlanEND reading); the written plan then declares its
+  // end in a comment (`; t: @PlanEND`) that `validate` reads. false
+  // (--goal-at-last-step): a goal state counts only at a happening, as VAL
+  // checks it: the step into it was a snap, or a durative end on the tick.
+  bool wait_for_goal = true;
   // Keep only a 64-bit signature of each stored state's key (state_registry.h):
   // less memory, and a reported chance of wrongly pruning a state.
   bool hash_compaction = false;
+  // Instances of one ground durative action that may run at once (successors.h).
+  int self_overlap = 1;
+  // Skip ticks where waiting is the only choice (successors.h).
+  bool jump = true;
   std::function<void(const std::string&)> progress;  // nullptr = quiet
-};
-
-enum class SearchStatus : std::uint8_t {
-  SOLVED, UNSOLVABLE, TIME_LIMIT, MEMORY_LIMIT, INITIAL_STATE_INVALID,
-  INTERRUPTED,  // SIGINT/SIGTERM (core/load/run_limits.h)
+  // The run's limits and signals (planner/run.cc asks core/load/run_limits.h,
+  // one atomic load): a status stops the search at its next step. Called at
+  // every step, so it must be cheap. nullptr = none.
+  std::function<std::optional<SearchStatus>()> stop;
 };
 
 const char* to_string(SearchStatus s);
@@ -92,10 +93,11 @@ struct SearchResult {
   bool negative_increments = false;
   std::string initial_violation;  // INITIAL_STATE_INVALID: why
   SearchStatistics stats;
-  VariableRoles roles;
 };
 
-SearchResult search(const core::Task& task, core::Simulator& sim, Heuristic& heuristic,
+// `facts` (analysis/task_facts.h) decide dominance and time shift; the
+// heuristic must have been made from the same facts.
+SearchResult search(const core::Task& task, core::Simulator& sim, const TaskFacts& facts, Heuristic& heuristic,
                     const SearchOptions& options);
 
 }  // namespace pddl::planner
