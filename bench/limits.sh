@@ -18,9 +18,10 @@
 #                      over 0.1 s on some states (a run of 2 s used to end
 #                      at 2.5 s)
 #   validate replay    the heater plan of tests/bad/common: 1e6 s of a flow
-#                      that is not polynomial (1e8 condition checks)
+#                      that is not polynomial (1e8 condition checks); time only
 #   validate 50 MB     the generated problem, with the tank plan
-#   validate trace     the heater plan over 1e5 s traced every 0.1 s
+#   validate trace     the heater plan over 1e5 s traced every 0.1 s (1e6
+#                      samples, the cap); its memory row uses 50 MB
 #
 # Environment: BUILD=DIR as for the other bench scripts; OUT=DIR keeps logs.
 set -u
@@ -81,8 +82,14 @@ if [ -d "$gen" ]; then
 else
   echo "corpus gen-events: skipped, no corpus at $corpus"
 fi
-both "validate replay" "$validate" "$common/heater-domain.pddl" "$common/heater-problem.pddl" "$common/heater-long.plan"
+# The replay itself stays at a few MB: its row measures the deadline only.
+measure "validate replay" time "$tlimit" "$validate" "$common/heater-domain.pddl" "$common/heater-problem.pddl" \
+  "$common/heater-long.plan"
 both "validate 50 MB" "$validate" "$common/tank-domain.pddl" "$big" "$common/tank.plan"
-both "validate trace" "$validate" "$common/heater-domain.pddl" "$common/heater-problem.pddl" "$trace_plan" \
-  --trace "$out/trace.csv" --trace-step 0.1
+# The largest trace the step caps allow (1e6 samples) peaks near 80 MB, so
+# its memory row has a ceiling of 50 MB, which the replay reaches.
+trace=("$validate" "$common/heater-domain.pddl" "$common/heater-problem.pddl" "$trace_plan"
+  --trace "$out/trace.csv" --trace-step 0.1)
+measure "validate trace" time "$tlimit" "${trace[@]}"
+measure "validate trace" memory 50 "${trace[@]}"
 echo "logs in $out"
