@@ -27,6 +27,7 @@
 set -u
 # shellcheck source=bench/tools.sh
 source "$(dirname "$0")/tools.sh"
+[ -x /usr/bin/time ] || { echo "needs /usr/bin/time (apt-get install time)" >&2; exit 2; }
 tlimit=${1:-2}
 mlimit=${2:-200}
 out=${OUT:-$(mktemp -d /tmp/limits.XXXXXX)}
