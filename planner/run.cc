@@ -1,5 +1,6 @@
 #include "planner/run.h"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -24,7 +25,11 @@ namespace {
 
 void print_statistics(std::ostream& err, const SearchResult& r, double dt) {
   const SearchStatistics& s = r.stats;
-  err << "[search] dt " << dt << " s: " << to_string(r.status) << (r.optimal ? " (optimal)" : "")
+  err << "[search] dt " << dt << " s: " << to_string(r.status) << (r.optimal ? " (optimal)" : "");
+  if (r.status == SearchStatus::SOLVED && !r.optimal && !std::isnan(r.lower_bound)) {
+    err << " (not proven optimal: cost " << r.cost << ", the optimum is at least " << r.lower_bound << ")";
+  }
+  err
       << "; expanded " << s.expanded << ", generated " << s.generated << ", stored "
       << s.stored_states << ", dominated " << s.dominated << ", dead ends " << s.dead_ends << "\n";
   err << "[search] " << s.search_seconds << " s, peak memory " << s.peak_rss_kb / 1024 << " MB, "
@@ -56,6 +61,9 @@ nlohmann::json statistics_json(const SearchResult& r) {
     j["cost"] = r.cost;
     j["metric"] = r.metric;
     j["end_time"] = r.end_time;
+    if (!std::isnan(r.lower_bound)) j["lower_bound"] = r.lower_bound;
+    if (!std::isnan(s.first_plan_cost)) j["first_plan_cost"] = s.first_plan_cost;
+    if (!std::isnan(s.first_plan_seconds)) j["first_plan_seconds"] = s.first_plan_seconds;
   }
   nlohmann::json reasons = nlohmann::json::array();
   for (const auto& [count, why] : s.prune_reasons) reasons.push_back({{"count", count}, {"reason", why}});
@@ -64,6 +72,15 @@ nlohmann::json statistics_json(const SearchResult& r) {
 }
 
 bool stopped() { return core::stop_requested() != core::StopReason::NONE; }
+
+// The search's own time budget: what is left of the run's deadline, less a
+// tenth kept for checking and writing the plan it finds, so that a search
+// that ends at its budget with a plan (anytime, branch and bound) has it
+// checked and printed before the deadline stops the run.
+double search_budget() {
+  const double left = core::seconds_left();
+  return std::isfinite(left) ? std::max(0.0, 0.9 * left) : left;
+}
 
 // A file the user asked for; false (with the message) if it was not written.
 bool write_requested(std::ostream& err, const std::string& path,
@@ -83,7 +100,7 @@ int report_stop(std::ostream& out, std::ostream& err, const core::Task& task, co
   if (r != nullptr && r->status == SearchStatus::SOLVED) {
     err << "planner: the best plan found so far (cost " << r->cost
         << ", not proven optimal, not checked in continuous time):\n";
-    const std::vector<WrittenStep> steps = schedule_for_val(task, r->plan, opt.epsilon);
+    const std::vector<WrittenStep> steps = schedule_for_val(task, r->plan, opt.epsilon, so.val_happenings);
     const std::optional<double> end =
         so.wait_for_goal ? plan_end_after_waiting(steps, r->end_time, opt.epsilon) : std::nullopt;
     write_plan(out, steps, time_decimals(opt.epsilon), end);
@@ -130,6 +147,7 @@ std::optional<SearchResult> search_round(const core::Task& task, const TaskFacts
                                          std::ostream& err) {
   core::SimOptions sim_options;
   sim_options.ordering = core::Ordering::SEQUENTIAL;
+  sim_options.val_happenings = so.val_happenings;
   // Looser than the validator's error control (core/task/tolerance.h).
   sim_options.integration.rtol = core::tol::kPlannerAdaptiveRtol;
   sim_options.integration.atol = core::tol::kPlannerAdaptiveRtol;
@@ -144,7 +162,8 @@ std::optional<SearchResult> search_round(const core::Task& task, const TaskFacts
   if (stopped()) return SearchResult{};  // the caller reports the stop
   if (!opt.quiet) {
     err << "[search] minimising " << minimised(task) << "\n";
-    err << "[search] " << (opt.satisficing ? "greedy best-first" : "A*") << " with " << h->name() << ", dt "
+    const char* mode = opt.satisficing ? "greedy best-first" : opt.optimal ? "A*" : "anytime (A*, greedy first plan if A* takes long)";
+    err << "[search] " << mode << " with " << h->name() << ", dt "
         << so.dt << " s, horizon " << so.horizon << " s; metric increments "
         << (facts.metric_nonnegative ? "proven non-negative" : "not proven non-negative, checked on every transition")
         << "\n";
@@ -234,7 +253,7 @@ bool write_outputs(const core::Task& task, const TaskFacts& facts, const RunOpti
 int plan(const core::Task& task, const TaskFacts& facts, const RunOptions& opt, nlohmann::json& json,
          std::ostream& out, std::ostream& err) {
   SearchOptions so = opt.search;
-  so.mode = opt.satisficing ? SearchMode::SATISFICING : SearchMode::OPTIMAL;
+  so.mode = opt.satisficing ? SearchMode::SATISFICING : opt.optimal ? SearchMode::OPTIMAL : SearchMode::ANYTIME;
   if (!opt.quiet) so.progress = [&err](const std::string& line) { err << line << '\n'; };
   so.stop = []() -> std::optional<SearchStatus> {
     switch (core::stop_requested()) {
@@ -245,9 +264,10 @@ int plan(const core::Task& task, const TaskFacts& facts, const RunOptions& opt, 
     }
     return std::nullopt;
   };
-  const std::string hname = !opt.heuristic.empty() ? opt.heuristic : (opt.satisficing ? "goal-count" : "auto");
+  const std::string hname = !opt.heuristic.empty() ? opt.heuristic : "auto";
   for (int round = 0; round <= opt.refine; ++round) {
     nlohmann::json jr;
+    so.time_limit = search_budget();
     std::optional<SearchResult> r = search_round(task, facts, opt, so, hname, jr, err);
     if (!r) return EXIT_USAGE;
     if (stopped()) {
@@ -258,16 +278,28 @@ int plan(const core::Task& task, const TaskFacts& facts, const RunOptions& opt, 
       json["rounds"].push_back(jr);
       return report_failure(err, *r, so);
     }
-    std::vector<WrittenStep> steps = schedule_for_val(task, r->plan, opt.epsilon);
+    std::vector<WrittenStep> steps = schedule_for_val(task, r->plan, opt.epsilon, so.val_happenings);
     double end = r->end_time;
     const bool valid = opt.no_validate || check_plan(task, opt, so, end, steps, jr, err);
     if (stopped()) {
       json["rounds"].push_back(jr);
       return report_stop(out, err, task, &*r, opt, so);
     }
+    if (!valid && !so.val_happenings) {
+      // Spreading same-instant steps for VAL changed what the search
+      // verified: search again with each instant's steps one VAL happening,
+      // written at one time [ValHappenings].
+      json["rounds"].push_back(jr);
+      so.val_happenings = true;
+      --round;
+      err << "[check] searching again with each instant's steps one VAL happening (no two interfering), "
+             "so that the written plan needs no spreading\n";
+      continue;
+    }
     if (!valid && round < opt.refine) {
       json["rounds"].push_back(jr);
       so.dt /= 2;
+      so.val_happenings = false;
       err << "[refine] searching again with dt " << so.dt << " s\n";
       continue;
     }

@@ -11,6 +11,7 @@
 #include <csignal>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 #include <thread>
 #include <ctime>
 
@@ -255,6 +256,11 @@ void forget_temporary_file() { g_temp_set.store(false); }
 
 double seconds_since_start() {
   return std::chrono::duration<double>(Clock::now() - kProcessStart).count();
+}
+
+double seconds_left() {
+  if (g_limits.time_limit_s <= 0) return std::numeric_limits<double>::infinity();
+  return g_limits.time_limit_s - seconds_since_start();
 }
 
 }  // namespace pddl::core

@@ -73,5 +73,8 @@ void forget_temporary_file();
 
 // Seconds since the process started (the deadline's origin).
 double seconds_since_start();
+// Seconds until the deadline (negative once it passed); infinity without
+// a time limit.
+double seconds_left();
 
 }  // namespace pddl::core
