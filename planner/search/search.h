@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,11 @@ namespace pddl::planner {
 // OPTIMAL: A*. SATISFICING: greedy best-first. ANYTIME: A*, with a greedy
 // first plan when A* takes a while (anytime.h).
 enum class SearchMode : std::uint8_t { OPTIMAL, SATISFICING, ANYTIME };
+
+enum class SearchStatus : std::uint8_t {
+  SOLVED, UNSOLVABLE, TIME_LIMIT, MEMORY_LIMIT, INITIAL_STATE_INVALID,
+  INTERRUPTED,  // SIGINT/SIGTERM (core/load/run_limits.h)
+};
 
 struct SearchOptions {
   SearchMode mode = SearchMode::OPTIMAL;
@@ -49,10 +55,10 @@ struct SearchOptions {
   // plan gives them one time [ValHappenings] (core/sim/simulator.h).
   bool val_happenings = false;
   std::function<void(const std::string&)> progress;  // nullptr = quiet
-};
-
-enum class SearchStatus : std::uint8_t {
-  SOLVED, UNSOLVABLE, TIME_LIMIT, MEMORY_LIMIT, INITIAL_STATE_INVALID,
+  // The run's limits and signals (planner/run.cc asks core/load/run_limits.h,
+  // one atomic load): a status stops the search at its next step. Called at
+  // every step, so it must be cheap. nullptr = none.
+  std::function<std::optional<SearchStatus>()> stop;
 };
 
 const char* to_string(SearchStatus s);
