@@ -87,6 +87,8 @@ int main(int argc, char** argv) {
   bool wait_for_goal = false;
   app.add_flag("--wait-for-goal", wait_for_goal, "the default (kept for old scripts)");
   app.add_flag("--report", opt.report, "print a timeline of the plan and a summary (like the paper's Tables 2-3)");
+  bool no_jumps = false;
+  app.add_flag("--no-jumps", no_jumps, "let time pass one tick at a time even where nothing can be decided (for comparison)");
   app.add_flag("--explain", opt.explain,
                "print what the planner proved about the task before searching (fluent roles, time shift, landmarks, chains)");
   app.add_flag("--quiet", opt.quiet, "no progress or statistics on stderr");
@@ -98,6 +100,7 @@ int main(int argc, char** argv) {
     // The search's own check also counts the registry's next doubling.
     opt.search.memory_limit_mb = static_cast<std::size_t>(std::ceil(limits.memory_limit_mb));
     opt.search.wait_for_goal = !goal_at_last_step;
+    opt.search.jump = !no_jumps;
     return pddl::planner::run(opt, std::cout, std::cerr);
   });
 }

@@ -13,6 +13,13 @@ bool holds_slack(const Condition& c, const std::vector<bool>& atoms, const EvalC
   });
 }
 
+bool holds_strictly(const Condition& c, const std::vector<bool>& atoms, const EvalContext& ctx, double margin) {
+  return holds_with(c, atoms, ctx, [margin](double lhs, CmpOp op, double rhs) {
+    const bool strict = op == CmpOp::LT || op == CmpOp::GT;
+    return compare_with_slack(lhs, op, rhs, strict ? -margin : 0.0);
+  });
+}
+
 bool explain_failure(const Condition& c, const std::vector<bool>& atoms, const EvalContext& ctx,
                      double slack, Outcome& out) {
   if (holds_slack(c, atoms, ctx, slack)) return false;

@@ -16,6 +16,11 @@ namespace pddl::core {
 bool holds_slack(const Condition& c, const std::vector<bool>& atoms, const EvalContext& ctx,
                  double slack);
 
+// Holds with strict comparisons (<, >) wanting `margin` to spare: a value
+// that only rounds to the right side of a strict bound does not count; the
+// other comparisons are exact [OverAllAtEnd].
+bool holds_strictly(const Condition& c, const std::vector<bool>& atoms, const EvalContext& ctx, double margin);
+
 // Fills the comparison / atom fields of `out` with the first literal that
 // makes `c` false (for an OR: the first kid's). Returns false if c holds.
 bool explain_failure(const Condition& c, const std::vector<bool>& atoms, const EvalContext& ctx,

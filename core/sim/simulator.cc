@@ -246,7 +246,7 @@ Outcome Simulator::Impl::check_part(const State& s, const Part& p) const {
   }
   if (options.over_all_at_end && p.subject == Subject::DURATIVE_END) {
     const Condition& over_all = task.durative_actions[static_cast<std::size_t>(p.index)].over_all;
-    if (!holds_slack(over_all, s.atoms, context(s, p.duration), -tol::kOverAllEndMargin)) {
+    if (!holds_strictly(over_all, s.atoms, context(s, p.duration), tol::kOverAllEndMargin)) {
       return explain(Violation::INVARIANT, Subject::DURATIVE_OVER_ALL, p.index, s, over_all, p.duration);
     }
   }

@@ -33,9 +33,10 @@ inline constexpr double kSameInstant = 1e-9;
 // values before it, which is a fraction of a microsecond in time.
 inline constexpr double kInvariantEndGrace = 1e-6;
 
-// [OverAllAtEnd] (the planner's search only): the margin by which an
-// over-all condition must hold at its action's end. A value that merely
-// rounds to the right side of its bound there is what VAL rejects.
+// [OverAllAtEnd] (the planner's search only): the margin by which a strict
+// comparison of an over-all condition must hold at its action's end. A
+// value that merely rounds to the right side of a strict bound there is what
+// VAL rejects; a non-strict bound met exactly is fine for both.
 inline constexpr double kOverAllEndMargin = 1e-6;
 
 // A stretch of time passing shorter than this that ends in a crossing counts

@@ -140,7 +140,7 @@ Interval evaluate_interval(const core::NumExpr& e, const IntervalContext& ctx,
         st.pop_back();
         Entry& a = st.back();
         const std::size_t len_a = b.begin - a.begin, len_b = pc - b.begin;
-        const bool same = len_a == len_b &&
+        const bool same = in.op == Op::MUL && len_a == len_b &&
                           std::equal(code.begin() + static_cast<std::ptrdiff_t>(a.begin),
                                      code.begin() + static_cast<std::ptrdiff_t>(b.begin),
                                      code.begin() + static_cast<std::ptrdiff_t>(b.begin));

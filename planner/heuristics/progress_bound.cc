@@ -58,6 +58,9 @@ ProgressBound::ProgressBound(const core::Task& task, const TaskFacts& facts, dou
     }
   }
   profiles_.resize(fluents().size() * goals);
+  is_mode_.assign(task.atom_names.size(), 0);
+  if (modes_)
+    for (core::AtomId m : *modes_) is_mode_[m.index()] = 1;
 }
 
 double ProgressBound::in_order(std::size_t ci, std::size_t g, std::size_t k, const Profile& prof,
@@ -113,9 +116,7 @@ Interval ProgressBound::rate_of(const core::Process& p, core::NumVarId var, cons
   return sum;
 }
 
-bool ProgressBound::member(core::AtomId a) const {
-  return modes_ && std::find(modes_->begin(), modes_->end(), a) != modes_->end();
-}
+bool ProgressBound::member(core::AtomId a) const { return is_mode_[a.index()] != 0; }
 
 // Could a precondition hold on the current piece while mode m is the member
 // of the group that holds? Members other than m are false; other atoms may

@@ -115,6 +115,7 @@ class ProgressBound {
   std::vector<double> clock_origin_;
   bool have_origin_ = false;
   std::vector<std::optional<Profile>> profiles_;  // [fluent * goal atoms + goal atom], built on first use
+  std::vector<char> is_mode_;  // by AtomId: a member of the mode group
   std::vector<Interval> box_;
   IntervalScratch scratch_;
   std::vector<std::pair<double, double>> lp_;  // scratch: (cost difference, seconds)
