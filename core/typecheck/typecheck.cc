@@ -44,7 +44,10 @@ class Checker {
   SymbolTable run() {
     // Requirement flags and a missing :requirements are the parser's to report.
     symbols_ = declare_symbols(domain_, problem_, sink_);
-    if (problem_ != nullptr) check_domain_name(domain_, *problem_, sink_);
+    if (problem_ != nullptr) {
+      check_domain_name(domain_, *problem_, sink_);
+      problem_reads_ = names_read_by_problem(*problem_);
+    }
     check_domain_bodies();
     if (problem_ != nullptr) check_problem();
     return std::move(symbols_);
@@ -124,14 +127,18 @@ class Checker {
       case ast::InitKind::NOT_ATOM:
         // Problems written for a sibling domain state facts it lacks;
         // nothing can read them, so they are dropped (the grounder skips them).
+        // Unless the goal, metric or a constraint reads it: then the first
+        // use declares it (check_atom).
         if (!symbols_.predicate_id(e.name)) {
           auto id = symbols_.alias_predicate(e.name);
-          if (!id) {
+          if (!id && !problem_reads_.count(e.name)) {
             sink_.tolerated(e.loc, "undeclared predicate '" + e.name + "' in init is ignored");
             break;
           }
-          sink_.tolerated(e.loc, "predicate '" + e.name + "' is declared as '" +
-                                     symbols_.predicates[static_cast<std::size_t>(*id)].name + "'");
+          if (id) {
+            sink_.tolerated(e.loc, "predicate '" + e.name + "' is declared as '" +
+                                       symbols_.predicates[static_cast<std::size_t>(*id)].name + "'");
+          }
         }
         check_atom(e.name, e.args, e.loc, ctx, false);
         break;
@@ -139,7 +146,8 @@ class Checker {
         if (e.args.size() == 2) {
           const ast::Expr& f = e.args[0];
           bool named = f.kind == ast::ExprKind::APPLY || f.kind == ast::ExprKind::NAME;
-          if (named && !symbols_.function_id(f.name) && !resolve_function(f)) {
+          if (named && !symbols_.function_id(f.name) && !resolve_function(f) &&
+              !problem_reads_.count(f.name)) {
             sink_.tolerated(f.loc, "undeclared function '" + f.name + "' in init is ignored");
             break;
           }
@@ -170,6 +178,71 @@ class Checker {
     return nullptr;
   }
 
+  // Untidy input that ENHSP reads: under --strict the error as it always
+  // was, otherwise a warning that also says what was assumed.
+  void tolerate(const ast::SourceLocation& loc, const std::string& error, const std::string& assumed) {
+    if (sink_.strict()) {
+      sink_.error(loc, error);
+    } else {
+      sink_.tolerated(loc, error + "; " + assumed + " (tolerated)");
+    }
+  }
+
+  // The type(s) an argument has where it is used: a variable's, an object's,
+  // else `object`.
+  TypeSet use_types(const ast::Expr& a) const {
+    if (a.kind == ast::ExprKind::VARIABLE) {
+      if (const Var* v = find_var(a.name)) return v->types;
+    } else if (a.kind == ast::ExprKind::NAME) {
+      if (auto id = symbols_.object_id(a.name)) return symbols_.object_types[static_cast<std::size_t>(*id)];
+    }
+    return {SymbolTable::kObjectType};
+  }
+
+  // "(at rover waypoint)": the declaration a first use implies.
+  std::vector<TypeSet> use_signature(const std::string& name, const std::vector<ast::Expr>& args,
+                                     std::string& text) const {
+    std::vector<TypeSet> params;
+    text = "(";
+    text += name;
+    for (const ast::Expr& a : args) {
+      params.push_back(use_types(a));
+      text += ' ';
+      text += symbols_.type_set_name(params.back());
+    }
+    text += ')';
+    return params;
+  }
+
+  // A predicate used but never declared: declared from this first use (as
+  // ENHSP reads it); it is false wherever nothing asserts it.
+  std::optional<int> declare_predicate(const std::string& name, const std::vector<ast::Expr>& args,
+                                       const ast::SourceLocation& loc, const Ctx& ctx) {
+    const std::string error = "unknown predicate '" + name + "' in " + ctx.where;
+    if (sink_.strict()) {
+      sink_.error(loc, error);
+      return std::nullopt;
+    }
+    std::string text;
+    std::vector<TypeSet> params = use_signature(name, args, text);
+    tolerate(loc, error, "declared from this use as " + text + ", false wherever nothing makes it true");
+    return symbols_.add_predicate({name, std::move(params), false});
+  }
+
+  // The same for a function written `(f args)`. A bare unknown name stays an
+  // error: it is as likely a misspelt object.
+  std::optional<int> declare_function(const ast::Expr& e, const Ctx& ctx) {
+    const std::string error = "unknown function '" + e.name + "' in " + ctx.where;
+    if (sink_.strict() || e.kind != ast::ExprKind::APPLY) {
+      sink_.error(e.loc, error);
+      return std::nullopt;
+    }
+    std::string text;
+    std::vector<TypeSet> params = use_signature(e.name, e.args, text);
+    tolerate(e.loc, error, "declared from this use as " + text);
+    return symbols_.add_function({e.name, std::move(params), true});
+  }
+
   // An object-valued term (argument of a predicate or fluent, side of object equality).
   void check_term(const ast::Expr& e, const TypeSet* expected, const std::string& what,
                   const Ctx& ctx) {
@@ -185,9 +258,10 @@ class Checker {
           return;
         }
         if (expected != nullptr && !symbols_.types_overlap(v->types, *expected)) {
-          sink_.error(e.loc, what + " expects type '" + symbols_.type_set_name(*expected) +
-                                 "' but variable '" + e.name + "' has type '" +
-                                 symbols_.type_set_name(v->types) + "' in " + ctx.where);
+          tolerate(e.loc, what + " expects type '" + symbols_.type_set_name(*expected) +
+                              "' but variable '" + e.name + "' has type '" +
+                              symbols_.type_set_name(v->types) + "' in " + ctx.where,
+                   "read as written");
         }
         return;
       }
@@ -198,10 +272,10 @@ class Checker {
           return;
         }
         if (expected != nullptr && !symbols_.object_fits(*id, *expected)) {
-          sink_.error(e.loc, what + " expects type '" + symbols_.type_set_name(*expected) +
-                                 "' but '" + e.name + "' has type '" +
-                                 symbols_.type_set_name(symbols_.object_types[*id]) + "' in " +
-                                 ctx.where);
+          tolerate(e.loc, what + " expects type '" + symbols_.type_set_name(*expected) + "' but '" +
+                              e.name + "' has type '" +
+                              symbols_.type_set_name(symbols_.object_types[*id]) + "' in " + ctx.where,
+                   "read as written");
         }
         return;
       }
@@ -231,10 +305,7 @@ class Checker {
       sink_.tolerated(loc, "predicate '" + name + "' is declared as '" +
                                symbols_.predicates[static_cast<std::size_t>(*id)].name + "'");
     }
-    if (!id) {
-      sink_.error(loc, "unknown predicate '" + name + "' in " + ctx.where);
-      return;
-    }
+    if (!id && !(id = declare_predicate(name, args, loc, ctx))) return;
     const PredicateSymbol& p = symbols_.predicates[static_cast<std::size_t>(*id)];
     if (in_effect && p.derived) {
       sink_.error(loc, "derived predicate '" + name + "' cannot be changed in " + ctx.where);
@@ -249,10 +320,7 @@ class Checker {
       return;
     }
     auto id = resolve_function(e);
-    if (!id) {
-      sink_.error(e.loc, "unknown function '" + e.name + "' in " + ctx.where);
-      return;
-    }
+    if (!id && !(id = declare_function(e, ctx))) return;
     const FunctionSymbol& fs = symbols_.functions[static_cast<std::size_t>(*id)];
     if (!fs.numeric) {
       sink_.error(e.loc, "object-valued function '" + e.name + "' is not supported in " +
@@ -352,7 +420,7 @@ class Checker {
         if (!e.args.empty()) sink_.error(e.loc, "'total-time' takes no arguments in " + ctx.where);
         return;
       case ApplyKind::UNKNOWN:
-        sink_.error(e.loc, "unknown function '" + e.name + "' in " + ctx.where);
+        if (declare_function(e, ctx)) check_num(e, ctx, rate);  // now a fluent
         return;
     }
   }
@@ -490,6 +558,7 @@ class Checker {
   DiagnosticSink& sink_;
   SymbolTable symbols_;
   std::vector<Var> scope_;
+  std::set<std::string> problem_reads_;  // names_read_by_problem()
 };
 
 }  // namespace

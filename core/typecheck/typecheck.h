@@ -11,6 +11,7 @@
 #pragma once
 
 #include <optional>
+#include <set>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -81,6 +82,12 @@ class SymbolTable {
   // Filled by build_indexes(); the maps above are looked up through them.
   void build_indexes();
 
+  // The lenient reading declares a predicate or function that is used
+  // without a declaration from its first use (ENHSP reads such files).
+  // Appends it, indexes it and returns its id.
+  int add_predicate(PredicateSymbol p);
+  int add_function(FunctionSymbol f);
+
   // Corpus files declare `air-flow` and write `air_flow` (ENHSP reads both
   // as one name). If `name` is unknown but equals exactly one declared
   // predicate (function) once '_' is read as '-', records `name` as an alias
@@ -106,6 +113,11 @@ bool is_builtin_function(const std::string& name);
 // starts with this.
 SymbolTable declare_symbols(const ast::Domain& domain, const ast::Problem* problem,
                             DiagnosticSink& sink);
+
+// The predicates and functions that the problem's goal, metric and
+// constraints mention (the lenient reading keeps an undeclared fact of :init
+// when one of them reads it, and drops it otherwise).
+std::set<std::string> names_read_by_problem(const ast::Problem& problem);
 
 // Checks `domain` and, when given, `problem` against it. Reports into `sink`
 // and returns the symbol table (complete as far as the input allowed; use it

@@ -1,6 +1,7 @@
 // SymbolTable: look-ups and the type hierarchy queries used by the checker
 // and the grounder.
 #include <algorithm>
+#include <utility>
 
 #include "core/typecheck/typecheck.h"
 
@@ -107,6 +108,20 @@ std::optional<int> SymbolTable::alias_predicate(const std::string& name) {
 
 std::optional<int> SymbolTable::alias_function(const std::string& name) {
   return find_alias(name, functions, function_index_);
+}
+
+int SymbolTable::add_predicate(PredicateSymbol p) {
+  const int id = static_cast<int>(predicates.size());
+  predicate_index_[p.name] = id;
+  predicates.push_back(std::move(p));
+  return id;
+}
+
+int SymbolTable::add_function(FunctionSymbol f) {
+  const int id = static_cast<int>(functions.size());
+  function_index_[f.name] = id;
+  functions.push_back(std::move(f));
+  return id;
 }
 
 bool SymbolTable::is_subtype(int type, int ancestor) const {

@@ -10,8 +10,10 @@ namespace {
 using testing::messages;
 
 // Checks `domain` (and `problem`, when not empty) and returns every diagnostic.
-std::vector<std::string> check(const std::string& domain, const std::string& problem = "") {
-  DiagnosticSink sink;
+// `strict`: as with --strict (tolerated input is an error).
+std::vector<std::string> check(const std::string& domain, const std::string& problem = "",
+                               bool strict = false) {
+  DiagnosticSink sink(strict);
   ast::File d = parse_text(domain, "d.pddl", sink);
   ast::File p;
   if (!problem.empty()) p = parse_text(problem, "p.pddl", sink);
@@ -36,10 +38,11 @@ TEST(TypeCheck, CleanDomainAndProblemGiveNoDiagnostics) {
   EXPECT_TRUE(m.empty()) << m[0];
 }
 
+// Under --strict (the lenient reading is in lenient_test.cc).
 TEST(TypeCheck, UnknownPredicateInEventPrecondition) {
   auto m = check(std::string(kHeader) +
                  "(:predicates (on))\n"
-                 "(:event fall :parameters () :precondition (at) :effect (not (on))))\n");
+                 "(:event fall :parameters () :precondition (at) :effect (not (on))))\n", "", true);
   ASSERT_EQ(m.size(), 1u);
   EXPECT_EQ(m[0], "d.pddl:3:43: error: unknown predicate 'at' in precondition of event 'fall'");
 }
@@ -90,12 +93,13 @@ TEST(TypeCheck, VariableOutsideItsScope) {
   EXPECT_EQ(m[1], "d.pddl:5:13: error: unknown variable '?z' in effect of action 'a'");
 }
 
+// Under --strict, as the next two (lenient_test.cc has the lenient reading).
 TEST(TypeCheck, ObjectOfTheWrongType) {
   auto m = check(std::string(kHeader) +
                      "(:types vehicle place - object rover - vehicle)\n"
                      "(:predicates (at ?v - vehicle ?p - place) (home ?p - (either place rover))))\n",
                  "(define (problem q) (:domain t) (:objects r - rover w - place)\n"
-                 "(:init (at r w) (at w r) (home r) (home w)) (:goal (at r w)))\n");
+                 "(:init (at r w) (at w r) (home r) (home w)) (:goal (at r w)))\n", true);
   ASSERT_EQ(m.size(), 2u);
   EXPECT_EQ(m[0], "p.pddl:2:21: error: argument 1 of predicate 'at' expects type 'vehicle' but "
                   "'w' has type 'place' in init");
@@ -110,7 +114,7 @@ TEST(TypeCheck, VariableOfADisjointType) {
                  "(:types vehicle place - object rover - vehicle)\n"
                  "(:predicates (at ?v - rover))\n"
                  "(:action a :parameters (?v - vehicle ?p - place) :precondition (at ?v)\n"
-                 " :effect (at ?p)))\n");
+                 " :effect (at ?p)))\n", "", true);
   ASSERT_EQ(m.size(), 1u);
   EXPECT_EQ(m[0], "d.pddl:5:14: error: argument 1 of predicate 'at' expects type 'rover' but "
                   "variable '?p' has type 'place' in effect of action 'a'");
@@ -121,7 +125,7 @@ TEST(TypeCheck, UnknownFunctionsAndObjectsAsNumbers) {
                  "(:constants c)\n"
                  "(:functions (x))\n"
                  "(:process p :parameters (?o) :precondition (> (y) c)\n"
-                 " :effect (increase (x) (* #t (sqrt 1 2)))))\n");
+                 " :effect (increase (x) (* #t (sqrt 1 2)))))\n", "", true);
   ASSERT_EQ(m.size(), 3u);
   EXPECT_EQ(m[0], "d.pddl:4:47: error: unknown function 'y' in precondition of process 'p'");
   EXPECT_EQ(m[1], "d.pddl:4:51: error: object 'c' used as a number in precondition of process 'p'");
