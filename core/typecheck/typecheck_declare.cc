@@ -48,19 +48,72 @@ class Declarer {
       }
       add_type(t.name);
     }
+    std::vector<const ast::TypedName*> declared_at(symbols_.type_names.size(), nullptr);
     for (const ast::TypedName& t : domain_.types) {
       if (t.name == "object") continue;
       int id = type_ids_.at(t.name);
+      if (declared_at[static_cast<std::size_t>(id)] == nullptr) declared_at[static_cast<std::size_t>(id)] = &t;
       std::vector<std::string> parents = t.types;
       if (parents.empty()) parents.push_back("object");
       for (const std::string& p : parents) {
         int pid = add_type(p);
-        if (pid != id) symbols_.type_parents[static_cast<std::size_t>(id)].push_back(pid);
+        if (pid == id) {
+          sink_.error(t.loc, "type '" + t.name + "' is declared as a subtype of itself");
+          continue;
+        }
+        symbols_.type_parents[static_cast<std::size_t>(id)].push_back(pid);
       }
     }
     for (std::size_t i = 1; i < symbols_.type_parents.size(); ++i) {
       if (symbols_.type_parents[i].empty()) symbols_.type_parents[i].push_back(0);
     }
+    report_type_cycles(declared_at);
+  }
+
+  // `tank - vessel vessel - tank`: a type that is its own ancestor has no
+  // place in the hierarchy. Each cycle is reported once, at the declaration
+  // of its first type in file order, with the whole loop.
+  void report_type_cycles(const std::vector<const ast::TypedName*>& declared_at) {
+    const std::size_t n = symbols_.type_parents.size();
+    std::vector<bool> reported(n, false);
+    for (const ast::TypedName& t : domain_.types) {
+      if (t.name == "object") continue;
+      const int start = type_ids_.at(t.name);
+      if (reported[static_cast<std::size_t>(start)] || declared_at[static_cast<std::size_t>(start)] != &t) continue;
+      std::vector<int> path = cycle_through(start);
+      if (path.empty()) continue;
+      std::string loop = t.name;
+      for (int id : path) {
+        reported[static_cast<std::size_t>(id)] = true;
+        loop += " - " + symbols_.type_names[static_cast<std::size_t>(id)];
+      }
+      sink_.error(t.loc, "type '" + t.name + "' is its own ancestor: " + loop);
+    }
+  }
+
+  // The parent chain from `start` back to `start` (ending with it), or empty.
+  std::vector<int> cycle_through(int start) const {
+    std::vector<int> parent_of(symbols_.type_parents.size(), -1);
+    std::vector<int> stack = {start};
+    std::vector<bool> seen(symbols_.type_parents.size(), false);
+    while (!stack.empty()) {
+      const int u = stack.back();
+      stack.pop_back();
+      for (int p : symbols_.type_parents[static_cast<std::size_t>(u)]) {
+        if (p == start) {
+          std::vector<int> path = {start};
+          for (int v = u; v != start; v = parent_of[static_cast<std::size_t>(v)]) path.push_back(v);
+          std::reverse(path.begin() + 1, path.end());
+          std::rotate(path.begin(), path.begin() + 1, path.end());
+          return path;
+        }
+        if (seen[static_cast<std::size_t>(p)]) continue;
+        seen[static_cast<std::size_t>(p)] = true;
+        parent_of[static_cast<std::size_t>(p)] = u;
+        stack.push_back(p);
+      }
+    }
+    return {};
   }
 
   // Resolves a declared type list; unknown names are errors.

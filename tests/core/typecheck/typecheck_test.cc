@@ -56,6 +56,25 @@ TEST(TypeCheck, UnknownAndDuplicateTypes) {
   EXPECT_EQ(m[1], "d.pddl:3:17: error: unknown type 'c' in predicate 'p'");
 }
 
+// Issue #15, item 14: a type that is its own ancestor has no place in the
+// hierarchy (it was accepted silently).
+TEST(TypeCheck, CyclicTypesAreAnError) {
+  auto m = check(std::string(kHeader) +
+                 "(:types tank - vessel vessel - tank pump - object)\n"
+                 "(:predicates (full ?t - tank)))\n");
+  ASSERT_EQ(m.size(), 1u);
+  EXPECT_EQ(m[0], "d.pddl:2:9: error: type 'tank' is its own ancestor: tank - vessel - tank");
+  auto three = check(std::string(kHeader) + "(:types a - b b - c c - a))\n");
+  ASSERT_EQ(three.size(), 1u);
+  EXPECT_EQ(three[0], "d.pddl:2:9: error: type 'a' is its own ancestor: a - b - c - a");
+}
+
+TEST(TypeCheck, TypeDeclaredAsItsOwnSubtypeIsAnError) {
+  auto m = check(std::string(kHeader) + "(:types tank - tank))\n");
+  ASSERT_EQ(m.size(), 1u);
+  EXPECT_EQ(m[0], "d.pddl:2:9: error: type 'tank' is declared as a subtype of itself");
+}
+
 TEST(TypeCheck, DuplicatePredicatesFunctionsConstantsAndObjects) {
   auto m = check(std::string(kHeader) +
                      "(:constants k k - object)\n"
