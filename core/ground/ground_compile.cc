@@ -19,6 +19,16 @@ std::optional<int> KeyTable::find(const Key& key) const {
   return it->second;
 }
 
+void FluentReads::note(int var, const ast::SourceLocation& loc) {
+  const auto i = static_cast<std::size_t>(var);
+  if (first.size() <= i) {
+    first.resize(i + 1);
+    outside_metric.resize(i + 1, false);
+  }
+  if (first[i].line == 0) first[i] = loc;
+  if (!in_metric) outside_metric[i] = true;
+}
+
 std::optional<int> Binding::lookup(const std::string& name) const {
   for (auto it = vars.rbegin(); it != vars.rend(); ++it) {
     if (it->first == name) return it->second;
@@ -232,11 +242,14 @@ NumExpr Compiler::num(const ast::Expr& e, const Binding& b) {
       }
       if (statics_.function_static[static_cast<std::size_t>(f)]) {
         auto it = statics_.init_values.find(k);
-        return constant(it == statics_.init_values.end() ? std::numeric_limits<double>::quiet_NaN()
-                                                         : it->second);
+        if (it != statics_.init_values.end()) return constant(it->second);
+        reads.unvalued_static.emplace(k, e.loc);  // undefined for good
+        if (reads.in_metric) reads.unvalued_in_metric.push_back(k);
+        return constant(std::numeric_limits<double>::quiet_NaN());
       }
       NumExpr v;
       v.code.push_back({Op::VAR, 0, numvars_.intern(k), 0.0});
+      reads.note(v.code[0].index, e.loc);
       return v;
     }
     case ApplyKind::EXTERNAL: {

@@ -67,6 +67,17 @@ NumExpr constant(double v);
 // The deepest stack the evaluator needs for `e`.
 std::size_t stack_depth(const NumExpr& e);
 
+// Where fluents are read, for the diagnostics about fluents that have no
+// value (ground_values.h). Only the first read of each fluent is kept.
+struct FluentReads {
+  std::vector<ast::SourceLocation> first;   // by provisional fluent id; line 0 = none yet
+  std::vector<bool> outside_metric;         // by provisional fluent id
+  std::map<Key, ast::SourceLocation> unvalued_static;  // static fluents with no value in :init
+  std::vector<Key> unvalued_in_metric;      // those of them the metric reads
+  bool in_metric = false;                   // set while the metric is compiled
+  void note(int var, const ast::SourceLocation& loc);
+};
+
 class Compiler {
  public:
   Compiler(const SymbolTable& symbols, const StaticInfo& statics, KeyTable& atoms,
@@ -97,6 +108,8 @@ class Compiler {
   // operator would otherwise be reported for each of its ground instances.
   void error(const ast::SourceLocation& loc, const std::string& message);
   std::size_t error_count() const { return errors_; }
+
+  FluentReads reads;
 
   // Expands (forall/exists (vars) ...) bindings: calls f once per tuple.
   template <class F>

@@ -11,6 +11,8 @@
 #include "core/ground/ground_compile.h"
 #include "core/ground/ground_effects.h"
 #include "core/ground/ground_reach.h"
+#include "core/ground/ground_values.h"
+#include "parser/printer.h"
 
 namespace pddl::core {
 
@@ -101,6 +103,10 @@ class Grounder {
     ground_axioms();
     ground_problem();
     if (failed_ || compiler_.error_count() > 0) return std::nullopt;
+    if (!grounding::check_unvalued_fluents({task_, numvars_, compiler_.reads, symbols_, problem_.metric},
+                                           initial_values_, sink_)) {
+      return std::nullopt;
+    }
     stats.instantiated = task_.actions.size() + task_.events.size() + task_.processes.size() +
                          task_.durative_actions.size();
 
@@ -151,6 +157,7 @@ class Grounder {
     for (std::size_t i = 0; i < funcs.size(); ++i) statics_.function_static[i] = !funcs[i];
 
     Binding none;
+    std::map<Key, ast::SourceLocation> given_at;
     for (const ast::InitElement& e : problem_.init) {
       if (e.kind == ast::InitKind::ATOM) {
         if (auto k = compiler_.atom_key(e.name, e.args, none)) statics_.init_atoms.insert(*k);
@@ -164,9 +171,29 @@ class Grounder {
           error(e.loc, "the value of an initial fluent must be a constant");
           continue;
         }
-        statics_.init_values[k] = v.code[0].value;
+        const std::string name = grounding::fluent_text(symbols_, k);
+        if (!grounding::check_finite_init(compiler_, e.args[1], name, sink_)) {
+          failed_ = true;
+          continue;
+        }
+        init_value(k, v.code[0].value, e.loc, name, given_at);
       }
     }
+  }
+
+  // A second value for a fluent in :init: the last one counts, as in VAL;
+  // worth a warning when the two differ.
+  void init_value(const Key& k, double value, const ast::SourceLocation& loc, const std::string& name,
+                  std::map<Key, ast::SourceLocation>& given_at) {
+    auto it = statics_.init_values.find(k);
+    if (it != statics_.init_values.end() && it->second != value) {
+      const ast::SourceLocation& first = given_at[k];
+      sink_.warning(loc, name + " is given a value twice in :init: " + format_number(it->second) +
+                             " at line " + std::to_string(first.line) + ", then " +
+                             format_number(value) + "; the last one counts, as in VAL");
+    }
+    statics_.init_values[k] = value;
+    given_at[k] = loc;
   }
 
   void warn_ignored() {
@@ -432,7 +459,9 @@ class Grounder {
     Binding none;
     task_.goal = problem_.goal ? compiler_.cond(*problem_.goal, none) : grounding::make_true();
     if (problem_.metric) {
+      compiler_.reads.in_metric = true;
       task_.metric = Metric{problem_.metric->minimize, compiler_.num(problem_.metric->expr, none)};
+      compiler_.reads.in_metric = false;
     }
     // Changing fluents with a value in :init start there; the others are undefined.
     for (const auto& [key, value] : statics_.init_values) {

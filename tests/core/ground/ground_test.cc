@@ -50,7 +50,9 @@ TEST(Ground, StaticAndReachabilityPruning) {
   EXPECT_EQ(t.numvar_names, (std::vector<std::string>{"energy r1", "total"}));
   EXPECT_EQ(t.initial_atoms, (std::vector<bool>{true, false, false, false, false}));
   EXPECT_EQ(t.initial_values[0], 10.0);
-  EXPECT_TRUE(std::isnan(t.initial_values[1]));  // (total) is never initialised
+  // (total) has no value in :init, is only increased and only the metric
+  // reads it: a cost counter, which starts at 0 [UnassignedFluent].
+  EXPECT_EQ(t.initial_values[1], 0.0);
   // The static cost is folded into the comparison: (>= (energy r1) 3).
   const Condition& pre = t.actions[0].precondition;
   ASSERT_EQ(pre.kind, Condition::Kind::AND);
