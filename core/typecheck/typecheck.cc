@@ -392,20 +392,10 @@ class Checker {
         check_args("function", e.name, fs.params, e.args, e.loc, ctx);
         return;
       }
-      case ApplyKind::BUILTIN: {
-        auto [lo, hi] = builtin_arity(e.name);
-        int n = static_cast<int>(e.args.size());
-        if (n < lo || (hi >= 0 && n > hi)) {
-          std::string want = hi < 0 ? "at least " + plural(static_cast<std::size_t>(lo), "argument")
-                             : lo == hi ? plural(static_cast<std::size_t>(lo), "argument")
-                                        : std::to_string(lo) + " or " + std::to_string(hi) +
-                                              " arguments";
-          sink_.error(e.loc, "'" + e.name + "' takes " + want + " but " + std::to_string(n) +
-                                 " given in " + ctx.where);
-        }
+      case ApplyKind::BUILTIN:
+        check_builtin_arity(e, ctx);
         for (const ast::Expr& a : e.args) check_num(a, ctx, rate);
         return;
-      }
       case ApplyKind::EXTERNAL: {
         const ExternalSymbol& x = symbols_.externals[*symbols_.external_id(e.name)];
         if (static_cast<int>(e.args.size()) != x.arity) {
@@ -423,6 +413,16 @@ class Checker {
         if (declare_function(e, ctx)) check_num(e, ctx, rate);  // now a fluent
         return;
     }
+  }
+
+  void check_builtin_arity(const ast::Expr& e, const Ctx& ctx) {
+    auto [lo, hi] = builtin_arity(e.name);
+    int n = static_cast<int>(e.args.size());
+    if (n >= lo && (hi < 0 || n <= hi)) return;
+    std::string want = hi < 0    ? "at least " + plural(static_cast<std::size_t>(lo), "argument")
+                       : lo == hi ? plural(static_cast<std::size_t>(lo), "argument")
+                                  : std::to_string(lo) + " or " + std::to_string(hi) + " arguments";
+    sink_.error(e.loc, "'" + e.name + "' takes " + want + " but " + std::to_string(n) + " given in " + ctx.where);
   }
 
   // True if `e` denotes an object (so `(= e other)` is object equality).

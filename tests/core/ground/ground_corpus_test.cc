@@ -50,16 +50,13 @@ std::map<std::string, std::string> broken_files() {
   std::map<std::string, std::string> m = {
       // closes (define ...) before its :metric
       {"descent--patty/instances/prob_earth20.pddl", "unexpected ':metric'"},
-      // a problem of another car domain (running, up_limit, goal_reached)
-      {"enhsp-test-snippets/car_linear_mt_sc/super_small.pddl", "unknown predicate 'goal_reached' in goal"},
       // an extra ')' in the goal
       {"enhsp-test-snippets/trigonometric_functions/sample.pddl", "unexpected '(', expected ')'"},
   };
-  // The delta re-encoding's problems 02-12 ask for (not (crashed)), undeclared.
-  for (int i = 2; i <= 12; ++i) {
-    std::string n = (i < 10 ? "0" : "") + std::to_string(i);
-    m["descent--patty/delta/instances/prob_earth" + n + ".pddl"] = "unknown predicate 'crashed' in goal";
-  }
+  // Not broken, since the lenient reading (#12): the delta re-encoding's
+  // problems 02-12 ask for (not (crashed)), undeclared, and super_small.pddl
+  // (a problem of another car domain) for (goal_reached); both are declared
+  // from that use, with a warning, and are false.
   return m;
 }
 
