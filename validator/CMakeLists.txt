@@ -6,6 +6,7 @@ add_library(pddl_validator
   report.cc
   trace.cc
   check.cc
+  check_hints.cc
   plot_plan.cc
 )
 target_include_directories(pddl_validator PUBLIC ${PROJECT_SOURCE_DIR})

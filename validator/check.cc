@@ -8,6 +8,7 @@
 #include "core/load/exit_codes.h"
 #include "core/task/expression.h"
 #include "core/task/tolerance.h"
+#include "validator/check_hints.h"
 #include "validator/trace.h"
 
 namespace pddl::validator {
@@ -225,10 +226,9 @@ std::string expression_text(const core::Task& task, const core::NumExpr& expr) {
   return eq == std::string::npos ? text : text.substr(0, eq);
 }
 
-CheckResult check_plan(const core::Task& task, const Plan& plan, const CheckOptions& options,
-                       DiagnosticSink& sink) {
-  CheckResult result;
-  Report& report = result.report;
+namespace {
+
+void start_report(const core::Task& task, const Plan& plan, const CheckOptions& options, Report& report) {
   report.plan_dialect = plan.dialect;
   if (!plan.steps.empty()) report.plan_file = plan.steps.front().loc.file;
   if (task.metric) {
@@ -245,30 +245,26 @@ CheckResult check_plan(const core::Task& task, const Plan& plan, const CheckOpti
                      {"horizon", format_number(options.horizon)},
                      {"discretise", format_number(options.discretise)},
                      {"initial_events_checked", options.check_initial_events ? "true" : "false"}};
+}
 
-  // Steps that name a process or an event are not plan steps (ENHSP logs
-  // list what it saw happen). Matched on the ground name, or on the schema
-  // name when the instance was pruned by the grounder.
-  std::unordered_set<std::string> happenings_by_nature;
-  auto head = [](const std::string& n) { return n.substr(0, n.find(' ')); };
-  for (const core::Process& p : task.processes) {
-    happenings_by_nature.insert(p.name);
-    happenings_by_nature.insert(head(p.name));
-  }
-  for (const core::Event& e : task.events) {
-    happenings_by_nature.insert(e.name);
-    happenings_by_nature.insert(head(e.name));
-  }
-  std::unordered_set<std::string> operator_heads;
+std::string head(const std::string& n) { return n.substr(0, n.find(' ')); }
+
+// The steps to replay, as indices into plan.steps in time order. Steps that
+// name a process or an event are not plan steps (ENHSP logs list what it saw
+// happen): matched on the ground name, or on the schema name when the
+// instance was pruned by the grounder; they are dropped with a note.
+std::vector<std::size_t> kept_steps(const core::Task& task, const Plan& plan, Report& report,
+                                    DiagnosticSink& sink) {
+  std::unordered_set<std::string> by_nature, operator_heads;
+  for (const core::Process& p : task.processes) by_nature.insert({p.name, head(p.name)});
+  for (const core::Event& e : task.events) by_nature.insert({e.name, head(e.name)});
   for (const core::Action& a : task.actions) operator_heads.insert(head(a.name));
   for (const core::DurativeAction& d : task.durative_actions) operator_heads.insert(head(d.name));
-
-  std::vector<std::size_t> origin;  // kept step -> index into plan.steps
+  std::vector<std::size_t> origin;
   std::size_t dropped = 0;
   for (std::size_t i = 0; i < plan.steps.size(); ++i) {
-    const PlanStep& st = plan.steps[i];
-    if (happenings_by_nature.count(st.action) ||
-        (happenings_by_nature.count(head(st.action)) && !operator_heads.count(head(st.action)))) {
+    const std::string& a = plan.steps[i].action;
+    if (by_nature.count(a) || (by_nature.count(head(a)) && !operator_heads.count(head(a)))) {
       ++dropped;
       continue;
     }
@@ -283,12 +279,10 @@ CheckResult check_plan(const core::Task& task, const Plan& plan, const CheckOpti
   std::stable_sort(origin.begin(), origin.end(), [&](std::size_t a, std::size_t b) {
     return plan.steps[a].time < plan.steps[b].time;
   });
-  std::vector<core::NamedStep> named;
-  for (std::size_t i : origin) {
-    const PlanStep& st = plan.steps[i];
-    named.push_back({st.time, st.action, st.duration});
-  }
+  return origin;
+}
 
+core::SimOptions sim_options(const CheckOptions& options) {
   core::SimOptions so;
   so.ordering = options.ordering;
   so.integrator = options.integrator;
@@ -303,68 +297,154 @@ CheckResult check_plan(const core::Task& task, const Plan& plan, const CheckOpti
     so.scan_step = options.discretise;
     so.locate_crossings = false;
   }
+  return so;
+}
 
-  std::string error;
-  std::size_t failed_index = 0;
-  std::optional<std::vector<core::ResolvedStep>> resolved =
-      core::resolve_plan(task, named, error, failed_index);
-  if (!resolved) {
-    const PlanStep& st = plan.steps[origin[failed_index]];
-    sink.error(st.loc, error);
-    result.failed_step = static_cast<int>(origin[failed_index]);
-    Violation v;
-    v.what = "step " + std::to_string(origin[failed_index] + 1) + " of the plan: " + error;
-    v.kind = "unknown-action";
-    v.subject = st.action;
-    v.time = st.time;
-    if (st.loc.line > 0) {
-      v.detail = st.loc.file + ":" + std::to_string(st.loc.line) + ":" + std::to_string(st.loc.column);
-    }
-    report.first_violation = std::move(v);
-    report.valid = false;
-    result.exit_code = EXIT_PLAN_INVALID;
-    return result;
-  }
+void fail(CheckResult& result, Violation v, int step) {
+  result.failed_step = step;
+  result.report.first_violation = std::move(v);
+  result.report.valid = false;
+  result.exit_code = EXIT_PLAN_INVALID;
+}
 
-  if (options.horizon > 0) {
-    for (std::size_t k = 0; k < origin.size(); ++k) {
-      const PlanStep& st = plan.steps[origin[k]];
-      const double until = st.time + st.duration.value_or(0.0);
-      if (until <= options.horizon + core::tol::kSameInstant) continue;
-      result.failed_step = static_cast<int>(origin[k]);
+std::string location_text(const ast::SourceLocation& loc) {
+  return loc.line > 0 ? loc.file + ":" + std::to_string(loc.line) + ":" + std::to_string(loc.column) : "";
+}
+
+// A well-formed step that names no action of the task: the plan is invalid.
+void unknown_action(const Plan& plan, std::size_t index, const std::string& error, CheckResult& result,
+                    DiagnosticSink& sink) {
+  const PlanStep& st = plan.steps[index];
+  sink.error(st.loc, error);
+  Violation v;
+  v.what = "step " + std::to_string(index + 1) + " of the plan: " + error;
+  v.kind = "unknown-action";
+  v.subject = st.action;
+  v.time = st.time;
+  v.detail = location_text(st.loc);
+  fail(result, std::move(v), static_cast<int>(index));
+}
+
+// VAL ignores a `[d]` after an instantaneous action, and so do we, with a
+// located warning (an error under --strict: exit 3). Returns false then.
+bool durations_on_instant_steps(const Plan& plan, const std::vector<std::size_t>& origin,
+                                const std::vector<core::ResolvedStep>& resolved, CheckResult& result,
+                                DiagnosticSink& sink) {
+  for (std::size_t k = 0; k < origin.size(); ++k) {
+    const PlanStep& st = plan.steps[origin[k]];
+    if (!st.duration || resolved[k].snap.kind != core::Snap::Kind::ACTION) continue;
+    const std::string text = "(" + st.action + ") is not a durative action: its duration [" +
+                             format_number(*st.duration) + "] is ignored, as VAL ignores it";
+    sink.tolerated(st.loc, text);
+    if (sink.strict()) {
       Violation v;
-      v.what = "horizon: step " + std::to_string(origin[k] + 1) + " of the plan (" + paren(st.action) +
-               (st.duration ? ") ends" : ") happens") + " after the horizon";
-      v.kind = "horizon";
+      v.what = "step " + std::to_string(origin[k] + 1) + " of the plan: " + text;
+      v.kind = "bad-input";
       v.subject = st.action;
-      v.time = until;
-      v.detail = format_number(until) + " > horizon " + format_number(options.horizon);
-      v.lhs = until;
-      v.op = ">";
-      v.rhs = options.horizon;
-      report.first_violation = std::move(v);
-      report.valid = false;
-      result.exit_code = EXIT_PLAN_INVALID;
-      return result;
+      v.time = st.time;
+      v.detail = location_text(st.loc);
+      fail(result, std::move(v), static_cast<int>(origin[k]));
+      result.exit_code = EXIT_INPUT;
+      return false;
     }
+    result.report.warnings.push_back(location_text(st.loc) + ": " + text);
   }
+  return true;
+}
+
+// No step may happen, and no durative action end, after the horizon.
+bool horizon_holds(const Plan& plan, const std::vector<std::size_t>& origin, const CheckOptions& options,
+                   CheckResult& result) {
+  if (options.horizon <= 0) return true;
+  for (std::size_t k = 0; k < origin.size(); ++k) {
+    const PlanStep& st = plan.steps[origin[k]];
+    const double until = st.time + st.duration.value_or(0.0);
+    if (until <= options.horizon + core::tol::kSameInstant) continue;
+    Violation v;
+    v.what = "horizon: step " + std::to_string(origin[k] + 1) + " of the plan (" + paren(st.action) +
+             (st.duration ? ") ends" : ") happens") + " after the horizon";
+    v.kind = "horizon";
+    v.subject = st.action;
+    v.time = until;
+    v.detail = format_number(until) + " > horizon " + format_number(options.horizon);
+    v.lhs = until;
+    v.op = ">";
+    v.rhs = options.horizon;
+    fail(result, std::move(v), static_cast<int>(origin[k]));
+    return false;
+  }
+  return true;
+}
+
+// When the goal is checked: after the last happening (VAL), or later with
+// --end-time (ENHSP's @PlanEND) and --wait. NaN = right after.
+double goal_time(const Plan& plan, const std::vector<core::ResolvedStep>& resolved, const CheckOptions& options) {
   double end_time =
       options.use_end_time && plan.end_time ? *plan.end_time : std::numeric_limits<double>::quiet_NaN();
   if (options.wait > 0) {
-    double last = resolved->empty() ? 0.0 : resolved->back().time;
+    double last = resolved.empty() ? 0.0 : resolved.back().time;
     end_time = std::isnan(end_time) ? last + options.wait : std::max(end_time, last + options.wait);
   }
-  Recorder recorder(task, options.record_trace, result);
-  core::ReplayResult r = core::replay(task, *resolved, so, options.tolerance, &recorder, end_time);
+  return end_time;
+}
 
+Violation simulator_violation(const core::Task& task, const core::ReplayResult& r) {
+  Violation v;
+  v.what = what_of(task, r.outcome);
+  v.kind = violation_kind(r.outcome.violation);
+  v.subject = subject_name(task, r.outcome.subject, r.outcome.index);
+  if (r.outcome.subject == core::Subject::GLOBAL_CONSTRAINT) v.subject = "#" + std::to_string(r.outcome.index);
+  v.time = r.outcome.time;
+  v.detail = core::describe(task, r.outcome);
+  if (r.outcome.has_comparison) {
+    v.lhs = r.outcome.lhs;
+    v.op = core::to_string(r.outcome.op);
+    v.rhs = r.outcome.rhs;
+  }
+  v.state = state_listing(task, r.final_state);
+  return v;
+}
+
+// The goal failed after the last happening. ENHSP's plans end later than
+// their last action (@PlanEND); VAL checks the goal right after it: say
+// whether waiting would have helped.
+void goal_violation(const core::Task& task, const Plan& plan, const std::vector<core::ResolvedStep>& resolved,
+                    const CheckOptions& options, const core::SimOptions& so, const core::ReplayResult& r,
+                    CheckResult& result) {
+  Violation v;
+  v.what = "goal";
+  v.kind = "goal";
+  v.time = r.end_time;
+  v.detail = "the goal does not hold after the last happening: " +
+             goal_failure(task, task.goal, r.final_state, options.slack);
+  v.state = state_listing(task, r.final_state);
+  result.report.first_violation = std::move(v);
+  if (options.use_end_time || !plan.end_time || *plan.end_time <= r.end_time) return;
+  core::ReplayResult later = core::replay(task, resolved, so, options.tolerance, nullptr, *plan.end_time);
+  result.goal_at_plan_end = later.valid();
+  result.report.warnings.push_back(
+      std::string("the plan ends at ") + format_number(*plan.end_time) + " (@PlanEND); " +
+      (later.valid() ? "letting time pass to it, the goal would hold (use --end-time)"
+                     : "the goal would not hold there either"));
+}
+
+// Replays the resolved plan and fills the result from the replay.
+void replay_and_judge(const core::Task& task, const Plan& plan, const std::vector<std::size_t>& origin,
+                      const std::vector<core::ResolvedStep>& resolved, const CheckOptions& options,
+                      CheckResult& result) {
+  const core::SimOptions so = sim_options(options);
+  Recorder recorder(task, options.record_trace, result);
+  core::ReplayResult r = core::replay(task, resolved, so, options.tolerance, &recorder,
+                                      goal_time(plan, resolved, options));
   // The trace ends with the state where the replay stopped: at the
   // violation, or at the goal check.
-  if (options.record_trace && (result.trace.times.empty() || result.trace.times.back() < r.final_state.time ||
-                               !r.outcome.ok())) {
-    result.trace.times.push_back(r.final_state.time);
-    result.trace.values.push_back(r.final_state.values);
-    result.trace.labels.push_back(r.outcome.ok() ? "end" : std::string("violation: ") + violation_kind(r.outcome.violation));
+  TraceRecord& trace = result.trace;
+  if (options.record_trace && (trace.times.empty() || trace.times.back() < r.final_state.time || !r.outcome.ok())) {
+    trace.times.push_back(r.final_state.time);
+    trace.values.push_back(r.final_state.values);
+    trace.labels.push_back(r.outcome.ok() ? "end" : std::string("violation: ") + violation_kind(r.outcome.violation));
   }
+  Report& report = result.report;
   result.outcome = r.outcome;
   result.goal_reached = r.goal_reached;
   result.final_state = r.final_state;
@@ -372,47 +452,38 @@ CheckResult check_plan(const core::Task& task, const Plan& plan, const CheckOpti
   report.valid = r.valid();
   report.end_time = r.end_time;
   if (task.metric && r.outcome.ok()) report.metric = r.metric;
-  for (const HappeningRecord& h : result.happenings) {
-    report.happenings.push_back(format_number(h.time) + ": " + h.label);
-  }
-
+  for (const HappeningRecord& h : result.happenings) report.happenings.push_back(format_number(h.time) + ": " + h.label);
   if (!r.outcome.ok()) {
-    Violation v;
-    v.what = what_of(task, r.outcome);
-    v.kind = violation_kind(r.outcome.violation);
-    v.subject = subject_name(task, r.outcome.subject, r.outcome.index);
-    if (r.outcome.subject == core::Subject::GLOBAL_CONSTRAINT) v.subject = "#" + std::to_string(r.outcome.index);
-    v.time = r.outcome.time;
-    v.detail = core::describe(task, r.outcome);
-    if (r.outcome.has_comparison) {
-      v.lhs = r.outcome.lhs;
-      v.op = core::to_string(r.outcome.op);
-      v.rhs = r.outcome.rhs;
+    report.first_violation = simulator_violation(task, r);
+    if (r.failed_step >= 0) {
+      report.first_violation->hint = ordering_hint(task, resolved, static_cast<std::size_t>(r.failed_step), so,
+                                                   options.tolerance, r.outcome);
     }
-    v.state = state_listing(task, r.final_state);
-    report.first_violation = std::move(v);
   } else if (!r.goal_reached) {
-    Violation v;
-    v.what = "goal";
-    v.kind = "goal";
-    v.time = r.end_time;
-    v.detail = "the goal does not hold after the last happening: " +
-               goal_failure(task, task.goal, r.final_state, options.slack);
-    v.state = state_listing(task, r.final_state);
-    report.first_violation = std::move(v);
-    // ENHSP's plans end later than their last action (@PlanEND); VAL checks
-    // the goal right after it. Say whether waiting would have helped.
-    if (!options.use_end_time && plan.end_time && *plan.end_time > r.end_time) {
-      core::ReplayResult later = core::replay(task, *resolved, so, options.tolerance, nullptr,
-                                              *plan.end_time);
-      result.goal_at_plan_end = later.valid();
-      report.warnings.push_back(
-          std::string("the plan ends at ") + format_number(*plan.end_time) + " (@PlanEND); " +
-          (later.valid() ? "letting time pass to it, the goal would hold (use --end-time)"
-                         : "the goal would not hold there either"));
-    }
+    goal_violation(task, plan, resolved, options, so, r, result);
   }
   result.exit_code = report.valid ? EXIT_SOLVED : EXIT_PLAN_INVALID;
+}
+
+}  // namespace
+
+CheckResult check_plan(const core::Task& task, const Plan& plan, const CheckOptions& options,
+                       DiagnosticSink& sink) {
+  CheckResult result;
+  start_report(task, plan, options, result.report);
+  const std::vector<std::size_t> origin = kept_steps(task, plan, result.report, sink);
+  std::vector<core::NamedStep> named;
+  for (std::size_t i : origin) named.push_back({plan.steps[i].time, plan.steps[i].action, plan.steps[i].duration});
+  std::string error;
+  std::size_t failed_index = 0;
+  std::optional<std::vector<core::ResolvedStep>> resolved = core::resolve_plan(task, named, error, failed_index);
+  if (!resolved) {
+    unknown_action(plan, origin[failed_index], error, result, sink);
+    return result;
+  }
+  if (!durations_on_instant_steps(plan, origin, *resolved, result, sink)) return result;
+  if (!horizon_holds(plan, origin, options, result)) return result;
+  replay_and_judge(task, plan, origin, *resolved, options, result);
   return result;
 }
 

@@ -31,6 +31,7 @@ std::string render_text(const Report& report, bool verbose) {
     const std::string when = format_number(v->time);
     text += "First violation at time " + when + ": " + v->what + "\n";
     if (!v->detail.empty()) text += "  " + v->detail + "\n";
+    if (!v->hint.empty()) text += "  hint: " + v->hint + "\n";
     if (!v->state.empty()) {
       text += "State at time " + when + ":\n";
       for (const auto& [name, value] : v->state) {
@@ -69,6 +70,7 @@ nlohmann::json to_json(const Report& report) {
                             {"lhs", number_or_null(v->lhs)},
                             {"op", v->op},
                             {"rhs", number_or_null(v->rhs)},
+                            {"hint", v->hint},
                             {"state", std::move(state)}};
   } else {
     j["first_violation"] = nullptr;

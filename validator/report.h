@@ -32,6 +32,10 @@ struct Violation {
   std::optional<double> lhs = {};
   std::string op = {};
   std::optional<double> rhs = {};
+  // When the failed condition would hold a little later or earlier (events
+  // of the same instant fire after its steps; a window missed by less than
+  // the plan tolerance): what happens when, and a time that works.
+  std::string hint = {};
 };
 
 struct Report {

@@ -178,6 +178,24 @@ TEST_F(RoverCheck, MutationShiftACommandBeforeTheTick) {
   EXPECT_DOUBLE_EQ(v.time, 0.5);
 }
 
+// Issue #12: a hand-written step at the instant of the event it needs is
+// rejected (VAL's order: the steps first), and the report says why and
+// which time works.
+TEST_F(RoverCheck, HintWhenTheEventFiresAfterTheStepsAtItsInstant) {
+  const Violation v = first(check(task(), shifted(hand_plan(), 2, 1.0)));
+  EXPECT_EQ(v.kind, "precondition");
+  EXPECT_EQ(v.hint, "(ready) becomes true at t=1 by event control-tick, which fires after the steps at "
+                    "t=1; schedule it at 1.001");
+}
+
+TEST_F(RoverCheck, HintWhenTheStepIsJustBeforeTheEvent) {
+  const Violation v = first(check(task(), shifted(hand_plan(), 2, 0.9995)));
+  EXPECT_EQ(v.hint, "(ready) becomes true at t=1 by event control-tick, 0.0005 s after the step at "
+                    "t=0.9995; schedule it at 1.001");
+  // Earlier than the plan tolerance before the event: nothing to suggest.
+  EXPECT_EQ(first(check(task(), shifted(hand_plan(), 2, 0.5))).hint, "");
+}
+
 TEST_F(RoverCheck, MutationDropTheEngineStart) {
   const Violation v = first(check(task(), dropped(hand_plan(), 0)));
   EXPECT_EQ(v.kind, "precondition");

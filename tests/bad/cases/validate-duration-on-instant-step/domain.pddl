@@ -1,0 +1,4 @@
+(define (domain switch)
+  (:requirements :strips)
+  (:predicates (on))
+  (:action flip :parameters () :precondition () :effect (on)))
