@@ -155,7 +155,9 @@ std::string describe(const Task& task, const Outcome& o) {
       r += infix(task, o.comparison->lhs) + " " + to_string(o.op) + " " +
            infix(task, o.comparison->rhs) + " is ";
     } else if (o.violation == Violation::DURATION) {
-      r += "?duration " + std::string(to_string(o.op)) + " bound is ";
+      // [DurationNonNegative] is the bound 0 of every duration.
+      const bool non_negative = o.op == CmpOp::GE && o.rhs == 0.0;
+      r += "?duration " + std::string(to_string(o.op)) + (non_negative ? " 0 is " : " bound is ");
     }
     r += number(o.lhs) + " " + to_string(o.op) + " " + number(o.rhs) +
          " (off by " + number(std::fabs(o.lhs - o.rhs)) + ")";

@@ -65,6 +65,7 @@ struct Simulator::Impl {
     return holds_slack(c, s.atoms, context(s, duration), options.slack);
   }
   Outcome check_part(const State& s, const Part& p) const;
+  Outcome check_at_step(State& s, const Part& p);  // near_tie.cc
   void apply_parts(State& s, std::span<const Part> parts);
   void collect_due(const State& s, std::vector<Part>& out) const;
   Outcome cascade(State& s);
@@ -87,6 +88,10 @@ struct Simulator::Impl {
   Outcome check_open_start(const State& s, double t_end, bool still);
   Outcome scan_stretch(const State& s, double t_end, double& crossing, bool& found);
   Outcome end_stretch(State& s, double t0, double tc, bool found, double t_end, int& zeno);
+  // near_tie.cc
+  Outcome look_past_stop(double t_end, double& crossing, bool& found);
+  bool due_before_stop(const State& s, double t0, double tc, double t_end);
+  bool linear_near(const Watch& w, double t0, double t_end);
   IntegrationStatus state_at(double t);  // x := values at t
   double next_stop(const State& s, double until) const;
   void build_flow(const State& s);
@@ -114,6 +119,7 @@ struct Simulator::Impl {
   Flow flow;
   std::vector<Watch> watches;
   const std::vector<bool>* base_atoms = nullptr;  // atoms of the state time is passing in
+  int crossing_watch = -1;  // the watch whose change scan_stretch found, or -1
   std::vector<char> status_start, status_now;
   std::vector<double> x, x_prev;
   std::vector<bool> atoms;

@@ -231,6 +231,9 @@ void Simulator::Impl::apply_parts(State& s, std::span<const Part> ps) {
   for (AtomId a : adds) s.atoms[a.index()] = true;
   for (const PendingNumeric& n : numeric) {
     double& v = s.values[n.var];
+    // [UnassignedFluent] VAL reads an undefined fluent as 0 when it is
+    // increased or decreased (and aborts on any other read of it).
+    if (std::isnan(v) && (n.op == AssignOp::INCREASE || n.op == AssignOp::DECREASE)) v = 0.0;
     switch (n.op) {
       case AssignOp::ASSIGN: v = n.value; break;
       case AssignOp::INCREASE: v += n.value; break;
@@ -356,7 +359,7 @@ Outcome Simulator::Impl::settle(State& s) {
   collect_due(s, parts);
   if (!parts.empty()) {
     for (const Part& p : parts) {
-      if (Outcome o = check_part(s, p); !o.ok()) return o;
+      if (Outcome o = check_at_step(s, p); !o.ok()) return o;
     }
     if (options.ordering == Ordering::VAL && options.check_mutex) {
       for (std::size_t i = 0; i < parts.size(); ++i) {
@@ -389,7 +392,7 @@ Outcome Simulator::Impl::happening(State& s, std::span<const Snap> snaps) {
     if (Outcome o = settle(s); !o.ok()) return o;
     for (const Snap& sn : snaps) {
       const Part p = make_part(sn, s);
-      if (Outcome o = check_part(s, p); !o.ok()) return o;
+      if (Outcome o = check_at_step(s, p); !o.ok()) return o;
       apply_parts(s, std::span<const Part>(&p, 1));
       if (Outcome o = cascade(s); !o.ok()) return o;
     }
@@ -401,7 +404,7 @@ Outcome Simulator::Impl::happening(State& s, std::span<const Snap> snaps) {
   collect_due(s, all);
   for (const Snap& sn : snaps) all.push_back(make_part(sn, s));
   for (const Part& p : all) {
-    if (Outcome o = check_part(s, p); !o.ok()) return o;
+    if (Outcome o = check_at_step(s, p); !o.ok()) return o;
   }
   if (options.check_mutex) {
     for (std::size_t i = 0; i < all.size(); ++i) {

@@ -61,6 +61,9 @@ struct SimOptions {
   double scan_step = tol::kScanStep;
   // Width to which a crossing is located [CrossingLocated].
   double crossing_tolerance = tol::kCrossingTime;
+  // An event crossing located at most this long after a stop is due at the
+  // stop, before its snaps [EventAtStep]; 0 = off (exact order only).
+  double near_tie = tol::kNearTie;
   // false: events fire and conditions are checked only at the ends of
   // advance() and at scan_step boundaries, the way DiNo/ENHSP discretise
   // (for comparison only) [CrossingLocated].

@@ -277,6 +277,7 @@ Outcome Simulator::Impl::scan_stretch(const State& s, double t_end, double& cros
   x_prev.assign(s.values.begin(), s.values.end());
   found = false;
   crossing = t_end;
+  crossing_watch = -1;
   while (a < t_end) {
     double b = t_end;
     if (!watches.empty() && options.scan_step > 0.0) b = std::min(b, next_multiple(a, options.scan_step));
@@ -289,6 +290,7 @@ Outcome Simulator::Impl::scan_stretch(const State& s, double t_end, double& cros
     }
     if (const int w = watches.empty() ? -1 : first_change(x, b); w >= 0) {
       crossing = b;
+      crossing_watch = w;
       if (options.locate_crossings) {
         if (IntegrationStatus st = locate(a, b, w, crossing); st != IntegrationStatus::OK) {
           return integration_failure(failure(Violation::INTEGRATION, Subject::NONE, -1, b), st);
@@ -301,6 +303,9 @@ Outcome Simulator::Impl::scan_stretch(const State& s, double t_end, double& cros
     a = b;
     x_prev.assign(x.begin(), x.end());
   }
+  if (!found) {
+    if (Outcome o = look_past_stop(t_end, crossing, found); !o.ok()) return o;
+  }
   if (found) {  // the bisection left x at its last probe
     if (IntegrationStatus st = state_at(crossing); st != IntegrationStatus::OK) {
       return integration_failure(failure(Violation::INTEGRATION, Subject::NONE, -1, crossing), st);
@@ -311,10 +316,11 @@ Outcome Simulator::Impl::scan_stretch(const State& s, double t_end, double& cros
 
 // Moves s to the crossing tc found in [t0, t_end] (or to t_end), and there
 // checks the state and fires the cascade; counts stretches that are too short
-// to be anything but a process switching itself on and off [ZENO].
+// to be anything but a process switching itself on and off [ZENO]. A crossing
+// found just past t_end counts at t_end [EventAtStep].
 Outcome Simulator::Impl::end_stretch(State& s, double t0, double tc, bool found, double t_end, int& zeno) {
   for (std::size_t v = 0; v < x.size(); ++v) s.values[v] = x[v] == 0.0 ? 0.0 : x[v];
-  set_time(s, tc);
+  set_time(s, std::min(tc, t_end));
   update_derived(task, s.atoms, context(s), options.slack);
   if (!found) return {};
   ++stats.crossings_located;
@@ -322,8 +328,9 @@ Outcome Simulator::Impl::end_stretch(State& s, double t0, double tc, bool found,
   if (zeno > kZenoLimit) return failure(Violation::ZENO, Subject::NONE, -1, tc);
   if (Outcome o = check_state(s); !o.ok()) return o;
   // A crossing at the end of the stretch is left to the caller's settle(),
-  // which orders it against the snaps due there per the ordering mode.
-  if (tc >= t_end) return {};
+  // which orders it against the snaps due there per the ordering mode,
+  // unless it is due before them.
+  if (tc >= t_end && !due_before_stop(s, t0, tc, t_end)) return {};
   if (Outcome o = cascade(s); !o.ok()) return o;
   return check_state(s);
 }

@@ -26,6 +26,17 @@ inline constexpr double kCrossingTime = 1e-9;
 // instant. Far below any planning step, far above double rounding at t ~ 1e6.
 inline constexpr double kSameInstant = 1e-9;
 
+// [EventAtStep] An event whose crossing is located at most this long after
+// an instant where something is scheduled (a plan step, an end snap, a timed
+// effect) counts as due at that instant, before what is scheduled there. A
+// crossing exactly at the instant is located up to kCrossingTime late (the
+// upper end of its bracket), and rounding of the trajectory moves it by a
+// few ulps more (the vending machine's coin, measured: a few 1e-16 s past
+// 4.001): twice the crossing tolerance covers both. Far below any time a
+// plan can state (VAL's -t is 1e-3 s): a step 1e-6 s before the event still
+// comes first.
+inline constexpr double kNearTie = 2 * kCrossingTime;
+
 // A stretch of time passing shorter than this that ends in a crossing counts
 // towards the Zeno limit (1000 in a row): chattering processes end with a
 // ZENO violation instead of a hang.

@@ -5,3 +5,4 @@ pddl_add_rover_test(validator_check_test SOURCES check_test.cc LIBS pddl_validat
 pddl_add_test(validator_cli_test SOURCES validate_cli_test.cc LIBS nlohmann_json::nlohmann_json)
 add_dependencies(validator_cli_test validate)
 target_compile_definitions(validator_cli_test PRIVATE VALIDATE_EXE="$<TARGET_FILE:validate>")
+pddl_add_test(validator_corpus_check_test SOURCES corpus_check_test.cc LIBS pddl_validator)

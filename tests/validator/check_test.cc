@@ -507,6 +507,14 @@ TEST_F(Heater, DurationOutsideItsConstraint) {
   EXPECT_DOUBLE_EQ(v.time, 0.0);
 }
 
+// [DurationNonNegative], as the planner's own check sees it (the plan reader
+// rejects `[-2]` in plan text before it gets here).
+TEST_F(Heater, NegativeDurationIsNoDuration) {
+  const Violation v = first(check(task(), with_duration(plan(), 0, -2)));
+  EXPECT_EQ(v.kind, "duration");
+  EXPECT_EQ(v.detail, "duration constraint violated: start of 'heat' at t=0: ?duration >= 0 is -2 >= 0 (off by 2)");
+}
+
 TEST_F(Heater, ShorterDurationLeavesTheWaterCold) {
   const Violation v = first(check(task(), with_duration(plan(), 0, 2)));
   EXPECT_EQ(v.kind, "precondition");

@@ -8,3 +8,4 @@ pddl_add_test(core_sim_rover_pddl_test SOURCES sim_rover_pddl_test.cc LIBS pddl_
 add_dependencies(core_sim_rover_pddl_test rover_power)
 target_compile_definitions(core_sim_rover_pddl_test PRIVATE PDDL_DOMAINS_BUILD_DIR="${CMAKE_BINARY_DIR}/domains")
 pddl_add_test(core_sim_zeno_test SOURCES sim_zeno_test.cc LIBS pddl_core)
+pddl_add_test(core_sim_input_rules_test SOURCES sim_input_rules_test.cc LIBS pddl_core)

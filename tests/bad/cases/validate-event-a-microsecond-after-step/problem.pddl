@@ -1,0 +1,1 @@
+(define (problem p) (:domain coin) (:init (= (d) 0) (= (v) 0)) (:goal (taken)))
