@@ -39,6 +39,8 @@ int main(int argc, char** argv) {
   app.add_option("--validate-step", opt.validate_scan,
                  "longest stretch between condition checks when validating (s)")->check(CLI::PositiveNumber);
   app.add_option("--external-path", opt.external_path, "directory to search for external-function libraries");
+  app.add_flag("--allow-initial-events", opt.allow_initial_events,
+               "fire events enabled in the initial state first (ENHSP, Nyx, DiNo) instead of rejecting the problem (VAL)");
   bool goal_at_last_step = false;
   app.add_flag("--goal-at-last-step", goal_at_last_step,
                "the goal must hold at the plan's last happening, as VAL checks it (default: a goal that processes "

@@ -89,6 +89,10 @@ int report_failure(std::ostream& err, const SearchResult& r, const SearchOptions
     case SearchStatus::MEMORY_LIMIT: err << "planner: memory limit reached\n"; return EXIT_MEMORY_LIMIT;
     case SearchStatus::INITIAL_STATE_INVALID:
       err << "planner: the initial state is invalid: " << r.initial_violation << '\n';
+      if (r.initial_violation.rfind(core::to_string(core::Violation::EVENT_IN_INITIAL), 0) == 0) {
+        err << "planner: VAL rejects a problem that enables an event in its initial state; "
+               "--allow-initial-events fires it first, as ENHSP, Nyx and DiNo do\n";
+      }
       return EXIT_UNSOLVABLE;
     default: print_no_plan(err, r, so); return EXIT_UNSOLVABLE;
   }
@@ -103,6 +107,7 @@ std::optional<SearchResult> search_round(const core::Task& task, const TaskFacts
   // Looser than the validator's error control (core/task/tolerance.h).
   sim_options.integration.rtol = core::tol::kPlannerAdaptiveRtol;
   sim_options.integration.atol = core::tol::kPlannerAdaptiveRtol;
+  sim_options.check_initial_events = !opt.allow_initial_events;
   core::Simulator sim(task, sim_options);
   HeuristicOptions ho{so.dt, so.horizon, !task.metric || task.metric->minimize};
   std::unique_ptr<Heuristic> h = make_heuristic(hname, task, facts, ho);
@@ -135,6 +140,7 @@ bool check_plan(const core::Task& task, const RunOptions& opt, const SearchOptio
   core::SimOptions vo;
   vo.ordering = core::Ordering::VAL;
   vo.scan_step = opt.validate_scan;
+  vo.check_initial_events = !opt.allow_initial_events;
   if (!so.wait_for_goal) end = std::numeric_limits<double>::quiet_NaN();
   const int moves = 20 * (static_cast<int>(steps.size()) + 1);
   core::ReplayResult check = fit_to_val(task, steps, vo, opt.epsilon, moves, end);
@@ -186,6 +192,7 @@ void write_outputs(const core::Task& task, const TaskFacts& facts, const RunOpti
     core::SimOptions vo;
     vo.ordering = core::Ordering::VAL;
     vo.scan_step = opt.validate_scan;
+    vo.check_initial_events = !opt.allow_initial_events;
     print_plan_report(out, make_plan_report(task, to_resolved(steps), vo, opt.epsilon, so.dt,
                                             facts.bounds.clock_rate));
   }

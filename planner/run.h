@@ -25,6 +25,9 @@ struct RunOptions {
   int refine = 0;
   double validate_scan = 0.01;
   std::vector<std::string> external_path;
+  // Fire events enabled in the initial state (ENHSP) instead of rejecting
+  // the problem, as VAL does [NoEventEnabledInitially]; search and check alike.
+  bool allow_initial_events = false;
   bool report = false;
   bool explain = false;  // print what the analysis proved about the task (analysis/task_facts.h)
   bool quiet = false;

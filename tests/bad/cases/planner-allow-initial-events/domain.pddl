@@ -1,0 +1,5 @@
+(define (domain alarm)
+  (:requirements :strips :negative-preconditions)
+  (:predicates (ringing) (awake) (rung))
+  (:event ring :parameters () :precondition (and (not (rung)) (not (awake))) :effect (and (ringing) (rung)))
+  (:action wake :parameters () :precondition (ringing) :effect (awake)))
