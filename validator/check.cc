@@ -459,6 +459,10 @@ void replay_and_judge(const core::Task& task, const Plan& plan, const std::vecto
   report.valid = r.valid();
   report.end_time = r.end_time;
   if (task.metric && r.outcome.ok()) report.metric = r.metric;
+  if (task.metric && r.outcome.ok() && std::isnan(r.metric)) {
+    report.warnings.push_back("the metric is undefined at the end of the plan: it reads a fluent that has no "
+                              "value there [UnassignedFluent] (VAL stops: 'Attempt to access undefined expression')");
+  }
   for (const HappeningRecord& h : result.happenings) report.happenings.push_back(format_number(h.time) + ": " + h.label);
   if (!r.outcome.ok()) {
     report.first_violation = simulator_violation(task, r);

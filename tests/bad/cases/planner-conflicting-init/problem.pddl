@@ -1,0 +1,5 @@
+(define (problem p) (:domain pump)
+  (:init (= (cost) 0) (= (level) 1)
+         (= (level) 2))
+  (:goal (done))
+  (:metric minimize (cost)))

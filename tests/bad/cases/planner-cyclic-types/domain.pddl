@@ -1,0 +1,5 @@
+(define (domain tanks)
+  (:requirements :typing)
+  (:types tank - vessel vessel - tank)
+  (:predicates (full ?t - tank))
+  (:action fill :parameters (?t - tank) :precondition () :effect (full ?t)))

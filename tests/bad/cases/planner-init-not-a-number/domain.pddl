@@ -1,0 +1,6 @@
+(define (domain pump)
+  (:requirements :fluents :negative-preconditions)
+  (:predicates (done))
+  (:functions (cost) (level))
+  (:action fill :parameters () :precondition (not (done))
+    :effect (and (done) (increase (cost) 3) (increase (level) 1))))

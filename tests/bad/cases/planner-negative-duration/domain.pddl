@@ -1,0 +1,8 @@
+(define (domain pumps)
+  (:requirements :typing :durative-actions)
+  (:types tank)
+  (:predicates (full ?t - tank))
+  (:durative-action pump :parameters (?t - tank)
+    :duration (= ?duration -2)
+    :condition ()
+    :effect (at end (full ?t))))

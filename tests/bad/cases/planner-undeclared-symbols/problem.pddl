@@ -1,0 +1,3 @@
+(define (problem p) (:domain landing)
+  (:init (descending) (= (time) 0))
+  (:goal (and (landed) (not (crashed)))))

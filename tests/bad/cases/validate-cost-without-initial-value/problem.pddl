@@ -1,0 +1,4 @@
+(define (problem p) (:domain pump)
+  (:init (= (level) 0))
+  (:goal (done))
+  (:metric minimize (cost)))
