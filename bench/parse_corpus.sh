@@ -11,6 +11,12 @@
 # matches (common in the corpus), with the folder's only domain file, or
 # the domain file in the same or nearest parent directory. A file that holds
 # both a domain and a problem is parsed on its own.
+#
+# Every rejected run is listed with its first error. With RUN=1, every
+# accepted pair is also handed to the planner (PLANNER, default
+# build/planner/planner) with --time-limit 1: the pair counts as runnable when
+# grounding succeeds and the search expands its first state (exit 0, 4, 5, 6
+# or 7 with at least one state expanded); the others are listed.
 set -u
 root=$(cd "$(dirname "$0")/.." && pwd)
 parser=${1:-$root/build/parser/pddl_parse}
@@ -38,14 +44,34 @@ done < <(find "$corpus" -name '*.pddl' -print0 | xargs -0 awk '
   END { flush() }')
 
 ok=0 warned=0 failed=0 files=0 pairs=0 pairs_ok=0
-failures=()
-declare -A seen=()
+failures=() rejected=() unrunnable=()
+declare -A seen=() ran=()
+planner=${PLANNER:-$root/build/planner/planner}
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+runnable() {  # runnable FILE... : does the planner ground it and expand a state?
+  local rc expanded
+  timeout 120 "$planner" "$@" --time-limit 1 --memory-limit 2000 --quiet --json "$work/run.json" \
+    >/dev/null 2>"$work/run.err"
+  rc=$?
+  expanded=$(jq -r '[.rounds[]?.expanded] | max // 0' "$work/run.json" 2>/dev/null || echo 0)
+  rm -f "$work/run.json"
+  case $rc in 0|4|5|6|7) [ "${expanded:-0}" -ge 1 ] && { ran[ok]=$((${ran[ok]:-0} + 1)); return; } ;; esac
+  ran[no]=$((${ran[no]:-0} + 1))
+  unrunnable+=("$*: exit $rc, expanded ${expanded:-0}: $(grep -m1 -E 'error|planner:' "$work/run.err" | cut -c1-160)")
+}
 
 run() {  # run FILE... ; counts each file once, by its first error or warning
   local out rc f line first status
   out=$("$parser" "$@" 2>&1); rc=$?
   pairs=$((pairs + 1))
-  [ $rc -eq 0 ] && pairs_ok=$((pairs_ok + 1))
+  if [ $rc -eq 0 ]; then
+    pairs_ok=$((pairs_ok + 1))
+    [ "${RUN:-0}" = 1 ] && runnable "$@"
+  else
+    rejected+=("$*: $(grep -m1 ': error: ' <<<"$out" | sed "s|^$corpus/||")")
+  fi
   for f in "$@"; do
     [ -n "${seen[$f]:-}" ] && continue
     seen[$f]=1; files=$((files + 1)); first="" status=ok
@@ -92,4 +118,10 @@ done < <(find "$corpus" -mindepth 1 -maxdepth 1 -type d | sort)
 
 echo "runs (pairs, lone files): $pairs, accepted: $pairs_ok; files: $files; parsed OK: $ok; with warnings: $warned; failed: $failed"
 for f in "${failures[@]}"; do echo "  $f"; done
+echo "rejected runs: ${#rejected[@]}"
+for f in "${rejected[@]}"; do echo "  ${f//$corpus\//}"; done
+if [ "${RUN:-0}" = 1 ]; then
+  echo "planner runs (ground + first expansion): ok ${ran[ok]:-0}, not ${ran[no]:-0}"
+  for f in "${unrunnable[@]}"; do echo "  ${f//$corpus\//}"; done
+fi
 [ $failed -eq 0 ]
