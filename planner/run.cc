@@ -22,7 +22,11 @@ namespace {
 
 void print_statistics(std::ostream& err, const SearchResult& r, double dt) {
   const SearchStatistics& s = r.stats;
-  err << "[search] dt " << dt << " s: " << to_string(r.status) << (r.optimal ? " (optimal)" : "")
+  err << "[search] dt " << dt << " s: " << to_string(r.status) << (r.optimal ? " (optimal)" : "");
+  if (r.status == SearchStatus::SOLVED && !r.optimal && !std::isnan(r.lower_bound)) {
+    err << " (not proven optimal: cost " << r.cost << ", the optimum is at least " << r.lower_bound << ")";
+  }
+  err
       << "; expanded " << s.expanded << ", generated " << s.generated << ", stored "
       << s.stored_states << ", dominated " << s.dominated << ", dead ends " << s.dead_ends << "\n";
   err << "[search] " << s.search_seconds << " s, peak memory " << s.peak_rss_kb / 1024 << " MB, "
@@ -54,6 +58,9 @@ nlohmann::json statistics_json(const SearchResult& r) {
     j["cost"] = r.cost;
     j["metric"] = r.metric;
     j["end_time"] = r.end_time;
+    if (!std::isnan(r.lower_bound)) j["lower_bound"] = r.lower_bound;
+    if (!std::isnan(s.first_plan_cost)) j["first_plan_cost"] = s.first_plan_cost;
+    if (!std::isnan(s.first_plan_seconds)) j["first_plan_seconds"] = s.first_plan_seconds;
   }
   nlohmann::json reasons = nlohmann::json::array();
   for (const auto& [count, why] : s.prune_reasons) reasons.push_back({{"count", count}, {"reason", why}});
@@ -104,6 +111,7 @@ std::optional<SearchResult> search_round(const core::Task& task, const TaskFacts
                                          std::ostream& err) {
   core::SimOptions sim_options;
   sim_options.ordering = core::Ordering::SEQUENTIAL;
+  sim_options.val_happenings = so.val_happenings;
   // Looser than the validator's error control (core/task/tolerance.h).
   sim_options.integration.rtol = core::tol::kPlannerAdaptiveRtol;
   sim_options.integration.atol = core::tol::kPlannerAdaptiveRtol;
@@ -117,7 +125,8 @@ std::optional<SearchResult> search_round(const core::Task& task, const TaskFacts
   }
   if (!opt.quiet) {
     err << "[search] minimising " << minimised(task) << "\n";
-    err << "[search] " << (opt.satisficing ? "greedy best-first" : "A*") << " with " << h->name() << ", dt "
+    const char* mode = opt.satisficing ? "greedy best-first" : opt.optimal ? "A*" : "anytime (A*, greedy first plan if A* takes long)";
+    err << "[search] " << mode << " with " << h->name() << ", dt "
         << so.dt << " s, horizon " << so.horizon << " s; metric increments "
         << (facts.metric_nonnegative ? "proven non-negative" : "not proven non-negative, checked on every transition")
         << "\n";
@@ -203,9 +212,9 @@ void write_outputs(const core::Task& task, const TaskFacts& facts, const RunOpti
 int plan(const core::Task& task, const TaskFacts& facts, const RunOptions& opt, nlohmann::json& json,
          std::ostream& out, std::ostream& err) {
   SearchOptions so = opt.search;
-  so.mode = opt.satisficing ? SearchMode::SATISFICING : SearchMode::OPTIMAL;
+  so.mode = opt.satisficing ? SearchMode::SATISFICING : opt.optimal ? SearchMode::OPTIMAL : SearchMode::ANYTIME;
   if (!opt.quiet) so.progress = [&err](const std::string& line) { err << line << '\n'; };
-  const std::string hname = !opt.heuristic.empty() ? opt.heuristic : (opt.satisficing ? "goal-count" : "auto");
+  const std::string hname = !opt.heuristic.empty() ? opt.heuristic : "auto";
   for (int round = 0; round <= opt.refine; ++round) {
     nlohmann::json jr;
     std::optional<SearchResult> r = search_round(task, facts, opt, so, hname, jr, err);
@@ -214,12 +223,24 @@ int plan(const core::Task& task, const TaskFacts& facts, const RunOptions& opt, 
       json["rounds"].push_back(jr);
       return report_failure(err, *r, so);
     }
-    std::vector<WrittenStep> steps = schedule_for_val(task, r->plan, opt.epsilon);
+    std::vector<WrittenStep> steps = schedule_for_val(task, r->plan, opt.epsilon, so.val_happenings);
     double end = r->end_time;
     const bool valid = opt.no_validate || check_plan(task, opt, so, end, steps, jr, err);
+    if (!valid && !so.val_happenings) {
+      // Spreading same-instant steps for VAL changed what the search
+      // verified: search again with each instant's steps one VAL happening,
+      // written at one time [ValHappenings].
+      json["rounds"].push_back(jr);
+      so.val_happenings = true;
+      --round;
+      err << "[check] searching again with each instant's steps one VAL happening (no two interfering), "
+             "so that the written plan needs no spreading\n";
+      continue;
+    }
     if (!valid && round < opt.refine) {
       json["rounds"].push_back(jr);
       so.dt /= 2;
+      so.val_happenings = false;
       err << "[refine] searching again with dt " << so.dt << " s\n";
       continue;
     }
