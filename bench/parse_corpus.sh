@@ -14,9 +14,10 @@
 #
 # Every rejected run is listed with its first error. With RUN=1, every
 # accepted pair is also handed to the planner (PLANNER, default
-# build/planner/planner) with --time-limit 1: the pair counts as runnable when
-# grounding succeeds and the search expands its first state (exit 0, 4, 5, 6
-# or 7 with at least one state expanded); the others are listed.
+# build/planner/planner) with --time-limit 1 (and --allow-initial-events when
+# the problem enables an event initially): the pair counts as runnable when
+# grounding succeeds and the search runs (it expands a state, or proves that
+# there is no plan); the others are listed. A lone domain file is not run.
 set -u
 root=$(cd "$(dirname "$0")/.." && pwd)
 parser=${1:-$root/build/parser/pddl_parse}
@@ -50,16 +51,31 @@ planner=${PLANNER:-$root/build/planner/planner}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
-runnable() {  # runnable FILE... : does the planner ground it and expand a state?
-  local rc expanded
-  timeout 120 "$planner" "$@" --time-limit 1 --memory-limit 2000 --quiet --json "$work/run.json" \
-    >/dev/null 2>"$work/run.err"
-  rc=$?
+runnable() {  # runnable FILE... : does the planner ground it and search?
+  local rc expanded flag=""
+  [ $# -eq 1 ] && [ "${kind[$1]:-}" = domain ] && return  # a domain alone: nothing to plan
+  for attempt in 1 2; do
+    timeout 120 "$planner" "$@" $flag --time-limit 1 --memory-limit 2000 --quiet --json "$work/run.json" \
+      >/dev/null 2>"$work/run.err"
+    rc=$?
+    # VAL rejects a problem with an event enabled initially; ENHSP fires it.
+    if [ $rc -eq 4 ] && grep -q "event enabled in the initial state" "$work/run.err" && [ -z "$flag" ]; then
+      flag=--allow-initial-events
+      ran[initial_events]=$((${ran[initial_events]:-0} + 1))
+      continue
+    fi
+    break
+  done
   expanded=$(jq -r '[.rounds[]?.expanded] | max // 0' "$work/run.json" 2>/dev/null || echo 0)
   rm -f "$work/run.json"
-  case $rc in 0|4|5|6|7) [ "${expanded:-0}" -ge 1 ] && { ran[ok]=$((${ran[ok]:-0} + 1)); return; } ;; esac
+  # Runnable: the search ran (a state expanded, or it proved there is no plan).
+  if { [ $rc -eq 4 ] && ! grep -q "initial state is invalid" "$work/run.err"; } ||
+     { [[ $rc =~ ^(0|4|5|6|7)$ ]] && [ "${expanded:-0}" -ge 1 ]; }; then
+    ran[ok]=$((${ran[ok]:-0} + 1))
+    return
+  fi
   ran[no]=$((${ran[no]:-0} + 1))
-  unrunnable+=("$*: exit $rc, expanded ${expanded:-0}: $(grep -m1 -E 'error|planner:' "$work/run.err" | cut -c1-160)")
+  unrunnable+=("$* $flag: exit $rc, expanded ${expanded:-0}: $(grep -m1 -E 'error|planner:' "$work/run.err" | cut -c1-160)")
 }
 
 run() {  # run FILE... ; counts each file once, by its first error or warning
@@ -121,7 +137,7 @@ for f in "${failures[@]}"; do echo "  $f"; done
 echo "rejected runs: ${#rejected[@]}"
 for f in "${rejected[@]}"; do echo "  ${f//$corpus\//}"; done
 if [ "${RUN:-0}" = 1 ]; then
-  echo "planner runs (ground + first expansion): ok ${ran[ok]:-0}, not ${ran[no]:-0}"
+  echo "planner runs (ground + search): ok ${ran[ok]:-0} (${ran[initial_events]:-0} of them with --allow-initial-events), not ${ran[no]:-0}"
   for f in "${unrunnable[@]}"; do echo "  ${f//$corpus\//}"; done
 fi
 [ $failed -eq 0 ]
