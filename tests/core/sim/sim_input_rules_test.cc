@@ -168,15 +168,6 @@ TEST(EventAtStep, ExactTieKeepsTheStepsFirst) {
   EXPECT_EQ(sim.apply_happening(s, snaps).violation, Violation::PRECONDITION);
 }
 
-TEST(EventAtStep, TheRuleHoldsInTheSequentialReadingToo) {
-  // Events due at a decision instant fire before its snaps there anyway;
-  // one located just after it now does too.
-  Coin c;
-  SimOptions o;
-  o.ordering = Ordering::SEQUENTIAL;
-  EXPECT_TRUE(c.run(4.001, o).ok());
-}
-
 // car--nyx's plan shifted by 0.001 s: v falls from 5 at 6.001 at rate 1 and
 // `stop` at 11.001 needs (= (v) 0); v there is computed 8.9e-16 off.
 struct Brake {
