@@ -159,8 +159,13 @@ std::string describe(const Task& task, const Outcome& o) {
       const bool non_negative = o.op == CmpOp::GE && o.rhs == 0.0;
       r += "?duration " + std::string(to_string(o.op)) + (non_negative ? " 0 is " : " bound is ");
     }
-    r += number(o.lhs) + " " + to_string(o.op) + " " + number(o.rhs) +
-         " (off by " + number(std::fabs(o.lhs - o.rhs)) + ")";
+    if (std::isnan(o.lhs) || std::isnan(o.rhs)) {
+      // [UnassignedFluent]: NaN is a fluent with no value, not a number.
+      r += "undefined: it reads a fluent that has no value";
+    } else {
+      r += number(o.lhs) + " " + to_string(o.op) + " " + number(o.rhs) +
+           " (off by " + number(std::fabs(o.lhs - o.rhs)) + ")";
+    }
   } else if (o.atom.valid()) {
     const auto i = o.atom.index();
     r += ": (" + (i < task.atom_names.size() ? task.atom_names[i] : std::string("?")) + ") is " +

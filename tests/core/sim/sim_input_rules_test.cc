@@ -87,6 +87,10 @@ TEST(UnassignedFluent, AComparisonThatReadsItIsFalse) {
   // Neither (>= cost 0) nor its negation (< cost 0) holds.
   EXPECT_FALSE(sim.applicable(s, Snap::action(u.at_least)));
   EXPECT_FALSE(sim.applicable(s, Snap::action(u.below)));
+  const Snap snaps[] = {Snap::action(u.at_least)};
+  const Outcome o = sim.apply_happening(s, snaps);
+  EXPECT_EQ(describe(u.b.task, o), "precondition violated: action 'at-least' at t=0: cost >= 0 is undefined: "
+                                   "it reads a fluent that has no value");
 }
 
 TEST(UnassignedFluent, ContinuousChangeOfItIsAnIntegrationFailure) {
