@@ -140,8 +140,11 @@ def main():
         tag = ("agree" if r["val"] == r["ours"] else
                "VAL-undecided" if not decided else
                "VAL-valid-ours-invalid" if r["val"] == "valid" else "VAL-invalid-ours-valid")
+        # Does VAL's fixed 1e-4 slack explain VAL's verdict? (VAL-NOTES.md)
         if tag == "VAL-valid-ours-invalid" and r["slack"] == "valid":
             tag += " (valid with --val-slack)"
+        if tag == "VAL-invalid-ours-valid" and r["slack"] == "invalid":
+            tag += " (invalid with --val-slack)"
         counts[tag] = counts.get(tag, 0) + 1
         mark = "" if tag == "agree" else f"[{tag}] "
         print(f"{r['plan'][:66]:<66} {r['variant']:<10} {r['val']:<9} {r['ours']:<9} {r['slack']:<8} "
