@@ -11,7 +11,7 @@
 %define api.value.type variant
 %define api.value.automove
 %define api.filename.type {const std::string}
-%define parse.error detailed
+%define parse.error custom
 %locations
 
 %parse-param {yyscan_t scanner} {ParseState& st}
@@ -339,7 +339,15 @@ problem_body:
 
 init_elements:
   %empty { }
-| init_elements init_element { $$ = $1; $$.push_back($2); }
+| init_elements init_element
+    { $$ = $1;
+      ast::InitElement e = $2;
+      // A negated literal is meaningful inside a timed literal only.
+      if (e.kind == ast::InitKind::NOT_ATOM) {
+        st.sink.tolerated(e.loc, "negative literal '(not (" + e.name + " ...))' in :init; "
+                          ":init lists only what is true");
+      }
+      $$.push_back(std::move(e)); }
 | init_elements LPAREN error RPAREN { $$ = $1; }
 ;
 
@@ -347,9 +355,7 @@ init_element:
   LPAREN name terms RPAREN
     { $$ = init(ast::InitKind::ATOM, at(st, @1)); $$.name = $2; $$.args = $3; }
 | LPAREN NOT LPAREN name terms RPAREN RPAREN
-    { $$ = init(ast::InitKind::NOT_ATOM, at(st, @1)); $$.name = $4; $$.args = $5;
-      st.sink.tolerated($$.loc, "negative literal '(not (" + $$.name + " ...))' in :init; "
-                        ":init lists only what is true"); }
+    { $$ = init(ast::InitKind::NOT_ATOM, at(st, @1)); $$.name = $4; $$.args = $5; }
 | LPAREN EQ expr expr RPAREN
     { $$ = init(ast::InitKind::ASSIGN, at(st, @1)); $$.args = {$3, $4}; check_fluent_head(st, $$.args[0]); }
 | LPAREN AT NUMBER init_element RPAREN
@@ -359,5 +365,20 @@ init_element:
 %%
 
 void pddl::detail::Parser::error(const location_type& loc, const std::string& message) {
-  report_syntax_error(st, loc, message);
+  pddl::detail::report_syntax_error(st, loc, message);
+}
+
+// Bison's "detailed" wording, plus what an unknown ':keyword' needs: its
+// text, every keyword expected there, and the nearest one
+// (syntax_error_text).
+void pddl::detail::Parser::report_syntax_error(const context& ctx) const {
+  const int count = ctx.expected_tokens(nullptr, 0);
+  std::vector<symbol_kind_type> kinds(static_cast<std::size_t>(count) + 1);
+  ctx.expected_tokens(kinds.data(), count + 1);
+  std::vector<std::string> expected;
+  for (int i = 0; i < count; ++i) expected.push_back(symbol_name(kinds[static_cast<std::size_t>(i)]));
+  const symbol_kind_type kind = ctx.token();
+  std::string unexpected = kind == symbol_kind::S_YYEMPTY ? "" : symbol_name(kind);
+  std::string keyword = kind == symbol_kind::S_KEYWORD ? ctx.lookahead().value.as<std::string>() : "";
+  pddl::detail::report_syntax_error(st, ctx.location(), syntax_error_text(unexpected, expected, keyword));
 }

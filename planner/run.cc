@@ -1,7 +1,8 @@
 #include "planner/run.h"
 
+#include <algorithm>
 #include <cmath>
-#include <fstream>
+#include <functional>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -10,6 +11,8 @@
 
 #include "core/load/exit_codes.h"
 #include "core/load/load.h"
+#include "core/load/output_file.h"
+#include "core/load/run_limits.h"
 #include "core/task/tolerance.h"
 #include "planner/analysis/task_facts.h"
 #include "planner/heuristics/heuristic.h"
@@ -68,6 +71,43 @@ nlohmann::json statistics_json(const SearchResult& r) {
   return j;
 }
 
+bool stopped() { return core::stop_requested() != core::StopReason::NONE; }
+
+// The search's own time budget: what is left of the run's deadline, less a
+// tenth kept for checking and writing the plan it finds, so that a search
+// that ends at its budget with a plan (anytime, branch and bound) has it
+// checked and printed before the deadline stops the run.
+double search_budget() {
+  const double left = core::seconds_left();
+  return std::isfinite(left) ? std::max(0.0, 0.9 * left) : left;
+}
+
+// A file the user asked for; false (with the message) if it was not written.
+bool write_requested(std::ostream& err, const std::string& path,
+                     const std::function<void(std::ostream&)>& fill) {
+  std::string why = core::write_output_file(path, fill);
+  if (!why.empty()) err << "planner: " << why << '\n';
+  return why.empty();
+}
+
+// The run was stopped by a limit or a signal (core/load/run_limits.h): say
+// so, print the best plan found so far if there is one (not checked in
+// continuous time: the run has no time left for it), and return the code.
+int report_stop(std::ostream& out, std::ostream& err, const core::Task& task, const SearchResult* r,
+                const RunOptions& opt, const SearchOptions& so) {
+  const core::StopReason why = core::stop_requested();
+  err << "planner: " << core::describe_stop(why) << '\n';
+  if (r != nullptr && r->status == SearchStatus::SOLVED) {
+    err << "planner: the best plan found so far (cost " << r->cost
+        << ", not proven optimal, not checked in continuous time):\n";
+    const std::vector<WrittenStep> steps = schedule_for_val(task, r->plan, opt.epsilon, so.val_happenings);
+    const std::optional<double> end =
+        so.wait_for_goal ? plan_end_after_waiting(steps, r->end_time, opt.epsilon) : std::nullopt;
+    write_plan(out, steps, time_decimals(opt.epsilon), end);
+  }
+  return core::exit_code(why);
+}
+
 // What the search minimises, as a person reads it.
 std::string minimised(const core::Task& task) {
   if (!task.metric) return "total time (the problem states no metric; DiNo and UPMurphi do the same)";
@@ -112,17 +152,20 @@ std::optional<SearchResult> search_round(const core::Task& task, const TaskFacts
   core::SimOptions sim_options;
   sim_options.ordering = core::Ordering::SEQUENTIAL;
   sim_options.val_happenings = so.val_happenings;
+  sim_options.over_all_at_end = true;
   // Looser than the validator's error control (core/task/tolerance.h).
   sim_options.integration.rtol = core::tol::kPlannerAdaptiveRtol;
   sim_options.integration.atol = core::tol::kPlannerAdaptiveRtol;
   sim_options.check_initial_events = !opt.allow_initial_events;
   core::Simulator sim(task, sim_options);
   HeuristicOptions ho{so.dt, so.horizon, !task.metric || task.metric->minimize};
+  core::set_phase("heuristic set-up");
   std::unique_ptr<Heuristic> h = make_heuristic(hname, task, facts, ho);
   if (!h) {
     err << "planner: unknown heuristic '" << hname << "' (auto, blind, trr, progress, goal-count)\n";
     return std::nullopt;
   }
+  if (stopped()) return SearchResult{};  // the caller reports the stop
   if (!opt.quiet) {
     err << "[search] minimising " << minimised(task) << "\n";
     const char* mode = opt.satisficing ? "greedy best-first" : opt.optimal ? "A*" : "anytime (A*, greedy first plan if A* takes long)";
@@ -131,8 +174,12 @@ std::optional<SearchResult> search_round(const core::Task& task, const TaskFacts
         << (facts.metric_nonnegative ? "proven non-negative" : "not proven non-negative, checked on every transition")
         << "\n";
   }
+  core::set_phase("search");
   SearchResult r = search(task, sim, facts, *h, so);
   if (!opt.quiet) print_statistics(err, r, so.dt);
+  // The search's own memory check (it counts the registry's next doubling)
+  // is the run's memory limit too.
+  if (r.status == SearchStatus::MEMORY_LIMIT) core::request_stop(core::StopReason::MEMORY_LIMIT);
   jr = statistics_json(r);
   jr["dt"] = so.dt;
   jr["heuristic"] = h->name();
@@ -151,6 +198,7 @@ bool check_plan(const core::Task& task, const RunOptions& opt, const SearchOptio
   vo.scan_step = opt.validate_scan;
   vo.check_initial_events = !opt.allow_initial_events;
   if (!so.wait_for_goal) end = std::numeric_limits<double>::quiet_NaN();
+  core::set_phase("plan check");
   const int moves = 20 * (static_cast<int>(steps.size()) + 1);
   core::ReplayResult check = fit_to_val(task, steps, vo, opt.epsilon, moves, end);
   double shift = 0.0;
@@ -171,7 +219,8 @@ bool check_plan(const core::Task& task, const RunOptions& opt, const SearchOptio
   return valid;
 }
 
-void write_outputs(const core::Task& task, const TaskFacts& facts, const RunOptions& opt, const SearchOptions& so,
+// Stdout, --plan-out, --report; false if --plan-out could not be written.
+bool write_outputs(const core::Task& task, const TaskFacts& facts, const RunOptions& opt, const SearchOptions& so,
                    double goal_time, const std::vector<WrittenStep>& steps, nlohmann::json& jr,
                    std::ostream& out, std::ostream& err) {
   jr["plan"] = nlohmann::json::array();
@@ -192,12 +241,11 @@ void write_outputs(const core::Task& task, const TaskFacts& facts, const RunOpti
            "and rejects such a plan\n";
   }
   write_plan(out, steps, decimals, end);
-  if (!opt.plan_out.empty()) {
-    std::ofstream f(opt.plan_out);
-    write_plan(f, steps, decimals, end);
-    if (!f) err << "planner: cannot write " << opt.plan_out << '\n';
-  }
+  const bool written = opt.plan_out.empty() || write_requested(err, opt.plan_out, [&](std::ostream& f) {
+                         write_plan(f, steps, decimals, end);
+                       });
   if (opt.report) {
+    core::set_phase("report");
     core::SimOptions vo;
     vo.ordering = core::Ordering::VAL;
     vo.scan_step = opt.validate_scan;
@@ -205,6 +253,7 @@ void write_outputs(const core::Task& task, const TaskFacts& facts, const RunOpti
     print_plan_report(out, make_plan_report(task, to_resolved(steps), vo, opt.epsilon, so.dt,
                                             facts.bounds.clock_rate));
   }
+  return written;
 }
 
 // Search, write for VAL, check; with --refine, halve dt while the check
@@ -214,11 +263,25 @@ int plan(const core::Task& task, const TaskFacts& facts, const RunOptions& opt, 
   SearchOptions so = opt.search;
   so.mode = opt.satisficing ? SearchMode::SATISFICING : opt.optimal ? SearchMode::OPTIMAL : SearchMode::ANYTIME;
   if (!opt.quiet) so.progress = [&err](const std::string& line) { err << line << '\n'; };
+  so.stop = []() -> std::optional<SearchStatus> {
+    switch (core::stop_requested()) {
+      case core::StopReason::NONE: return std::nullopt;
+      case core::StopReason::TIME_LIMIT: return SearchStatus::TIME_LIMIT;
+      case core::StopReason::MEMORY_LIMIT: return SearchStatus::MEMORY_LIMIT;
+      case core::StopReason::SIGNAL: return SearchStatus::INTERRUPTED;
+    }
+    return std::nullopt;
+  };
   const std::string hname = !opt.heuristic.empty() ? opt.heuristic : "auto";
   for (int round = 0; round <= opt.refine; ++round) {
     nlohmann::json jr;
+    so.time_limit = search_budget();
     std::optional<SearchResult> r = search_round(task, facts, opt, so, hname, jr, err);
     if (!r) return EXIT_USAGE;
+    if (stopped()) {
+      json["rounds"].push_back(jr);
+      return report_stop(out, err, task, &*r, opt, so);
+    }
     if (r->status != SearchStatus::SOLVED) {
       json["rounds"].push_back(jr);
       return report_failure(err, *r, so);
@@ -226,6 +289,10 @@ int plan(const core::Task& task, const TaskFacts& facts, const RunOptions& opt, 
     std::vector<WrittenStep> steps = schedule_for_val(task, r->plan, opt.epsilon, so.val_happenings);
     double end = r->end_time;
     const bool valid = opt.no_validate || check_plan(task, opt, so, end, steps, jr, err);
+    if (stopped()) {
+      json["rounds"].push_back(jr);
+      return report_stop(out, err, task, &*r, opt, so);
+    }
     if (!valid && !so.val_happenings) {
       // Spreading same-instant steps for VAL changed what the search
       // verified: search again with each instant's steps one VAL happening,
@@ -244,9 +311,9 @@ int plan(const core::Task& task, const TaskFacts& facts, const RunOptions& opt, 
       err << "[refine] searching again with dt " << so.dt << " s\n";
       continue;
     }
-    write_outputs(task, facts, opt, so, end, steps, jr, out, err);
+    const bool written = write_outputs(task, facts, opt, so, end, steps, jr, out, err);
     json["rounds"].push_back(jr);
-    return valid ? EXIT_SOLVED : EXIT_PLAN_INVALID;
+    return !written ? EXIT_WRITE_FAILED : valid ? EXIT_SOLVED : EXIT_PLAN_INVALID;
   }
   return EXIT_UNSOLVABLE;
 }
@@ -258,6 +325,7 @@ int run(const RunOptions& opt, std::ostream& out, std::ostream& err) {
   core::LoadOptions lo;
   lo.strict = opt.strict;
   lo.external_path = opt.external_path;
+  lo.allow_external = !opt.no_external;
   if (opt.parse_only) {
     auto summary = core::parse_summary(opt.domain, opt.problem, lo, sink);
     sink.print(err);
@@ -268,6 +336,10 @@ int run(const RunOptions& opt, std::ostream& out, std::ostream& err) {
   core::LoadStats ls;
   std::optional<core::Task> loaded = core::load_task(opt.domain, opt.problem, lo, sink, &ls);
   sink.print(err);
+  if (stopped()) {
+    err << "planner: " << core::describe_stop(core::stop_requested()) << " while loading\n";
+    return core::exit_code(core::stop_requested());
+  }
   if (!loaded) return EXIT_INPUT;
   const core::Task& task = *loaded;
   if (!opt.quiet) {
@@ -277,6 +349,7 @@ int run(const RunOptions& opt, std::ostream& out, std::ostream& err) {
         << " fluents (parse " << ls.parse_seconds << " s, ground " << ls.grounding.seconds << " s)\n";
   }
   // Everything the planner proves about the task, once for every round.
+  core::set_phase("task analysis");
   const TaskFacts facts = analyse_task(task, {opt.search.horizon, !opt.no_dominance});
   const std::vector<std::string> facts_lines = explain(task, facts);
   if (opt.explain) {
@@ -284,12 +357,13 @@ int run(const RunOptions& opt, std::ostream& out, std::ostream& err) {
   }
   nlohmann::json json = {{"domain", opt.domain}, {"problem", opt.problem}, {"rounds", nlohmann::json::array()},
                          {"facts", facts_lines}};
-  const int code = plan(task, facts, opt, json, out, err);
+  int code = plan(task, facts, opt, json, out, err);
   if (!opt.json_out.empty()) {
+    core::set_phase("writing the JSON");
     json["exit_code"] = code;
-    std::ofstream f(opt.json_out);
-    f << json.dump(2) << '\n';
-    if (!f) err << "planner: cannot write " << opt.json_out << '\n';
+    if (!write_requested(err, opt.json_out, [&](std::ostream& f) { f << json.dump(2) << '\n'; })) {
+      code = EXIT_WRITE_FAILED;
+    }
   }
   return code;
 }

@@ -29,12 +29,15 @@ struct RunOptions {
   // Fire events enabled in the initial state (ENHSP) instead of rejecting
   // the problem, as VAL does [NoEventEnabledInitially]; search and check alike.
   bool allow_initial_events = false;
+  bool no_external = false;  // refuse to load external-function libraries
   bool report = false;
   bool explain = false;  // print what the analysis proved about the task (analysis/task_facts.h)
   bool quiet = false;
 };
 
-// Returns the process exit code (core/load/exit_codes.h).
+// Returns the process exit code (core/load/exit_codes.h). Stops between
+// phases, and the search at its next expansion, once the run's limits say
+// so (core/load/run_limits.h).
 int run(const RunOptions& options, std::ostream& out, std::ostream& err);
 
 }  // namespace pddl::planner

@@ -12,6 +12,7 @@ const char* to_string(SearchStatus s) {
     case SearchStatus::TIME_LIMIT: return "time limit";
     case SearchStatus::MEMORY_LIMIT: return "memory limit";
     case SearchStatus::INITIAL_STATE_INVALID: return "initial state invalid";
+    case SearchStatus::INTERRUPTED: return "interrupted";
   }
   return "?";
 }

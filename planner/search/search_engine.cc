@@ -3,6 +3,7 @@
 #include <sys/resource.h>
 
 #include <cstdio>
+#include <optional>
 #include <sstream>
 
 namespace pddl::planner {
@@ -39,6 +40,13 @@ double SearchEngine::path_metric(const core::State& s) const {
 }
 
 bool SearchEngine::out_of_budget() {
+  // The run's limits and signals, at every step (a cheap check: see SearchOptions::stop).
+  if (options_.stop) {
+    if (std::optional<SearchStatus> why = options_.stop()) {
+      result_.status = *why;
+      return true;
+    }
+  }
   if ((stats_.expanded & 255) != 0) return false;
   if (elapsed() > options_.time_limit) {
     result_.status = SearchStatus::TIME_LIMIT;
