@@ -14,7 +14,8 @@
 #
 # Every rejected run is listed with its first error. With RUN=1, every
 # accepted pair is also handed to the planner (PLANNER, default
-# build/planner/planner) with --time-limit 1 (and --allow-initial-events when
+# build/planner/planner) with --time-limit RUN_LIMIT (default 10 s, the whole
+# run from parsing on) (and --allow-initial-events when
 # the problem enables an event initially): the pair counts as runnable when
 # grounding succeeds and the search runs (it expands a state, or proves that
 # there is no plan); the others are listed. A lone domain file is not run.
@@ -55,7 +56,7 @@ runnable() {  # runnable FILE... : does the planner ground it and search?
   local rc expanded flag=""
   [ $# -eq 1 ] && [ "${kind[$1]:-}" = domain ] && return  # a domain alone: nothing to plan
   for attempt in 1 2; do
-    timeout 120 "$planner" "$@" $flag --time-limit 1 --memory-limit 2000 --quiet --json "$work/run.json" \
+    timeout 120 "$planner" "$@" $flag --time-limit "${RUN_LIMIT:-10}" --memory-limit 2000 --quiet --json "$work/run.json" \
       >/dev/null 2>"$work/run.err"
     rc=$?
     # VAL rejects a problem with an event enabled initially; ENHSP fires it.
