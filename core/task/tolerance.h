@@ -26,6 +26,18 @@ inline constexpr double kCrossingTime = 1e-9;
 // instant. Far below any planning step, far above double rounding at t ~ 1e6.
 inline constexpr double kSameInstant = 1e-9;
 
+// [EventAtStep] [ConditionAtStep] An event crossing located at most this
+// far from an instant where something is scheduled (a plan step, an end
+// snap, a timed effect) is at that instant (and, unless a linear trajectory
+// orders it exactly, before what is scheduled there); a step's comparison
+// whose sides meet within it holds. A crossing exactly at the instant is
+// located up to kCrossingTime late (the upper end of its bracket), and
+// rounding of the trajectory moves it by a few ulps more (the vending
+// machine's coin, measured: a few 1e-16 s past 4.001): twice the crossing
+// tolerance covers both. Far below any time a plan can state (VAL's -t is
+// 1e-3 s): a step 1e-6 s before the event still comes first.
+inline constexpr double kNearTie = 2 * kCrossingTime;
+
 // The last stretch of a durative action in which its over-all condition is
 // not monitored [OverAllEndGrace]. The over-all interval is open at the end,
 // and a condition that touches its bound exactly there (a tank that empties
