@@ -2,3 +2,4 @@
 add_subdirectory(typecheck)
 add_subdirectory(ground)
 add_subdirectory(sim)
+add_subdirectory(policy)
