@@ -5,16 +5,18 @@
 #   analysis/    facts read off the grounded task once (task_facts.h)
 #   heuristics/  estimates of the cost to go, one to a file, and their factory
 #   search/      search algorithms, successors, the state registry, budgets
+#   universal/   universal plans: the whole reachable space, cost to go, the table
 #   output/      the plan for VAL, the report, statistics
 #   run.cc       the whole flow behind `planner`, main.cc its command line
 add_subdirectory(analysis)
 add_subdirectory(heuristics)
 add_subdirectory(search)
+add_subdirectory(universal)
 add_subdirectory(output)
 
 add_library(pddl_planner run.cc)
 target_include_directories(pddl_planner PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(pddl_planner PUBLIC pddl_planner_output pddl_planner_search pddl_core
+target_link_libraries(pddl_planner PUBLIC pddl_planner_output pddl_planner_universal pddl_planner_search pddl_core
   PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(planner main.cc)

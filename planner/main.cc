@@ -45,6 +45,33 @@ int main(int argc, char** argv) {
   app.add_flag("--explain", opt.explain,
                "print what the planner proved about the task before searching (fluent roles, time shift, landmarks, chains)");
   app.add_flag("--quiet", opt.quiet, "no progress or statistics on stderr");
+
+  // Universal plans (docs/universal.md): a table of the optimal decision from
+  // every reachable state, and queries of one.
+  pddl::planner::universal::UniversalOptions& u = opt.universal;
+  app.add_option("--universal", u.table_out,
+                 "explore every reachable state on the grid (--delta, --precision), solve each one's optimal "
+                 "cost to go, and write the table to FILE");
+  app.add_option("--universal-starts", u.starts,
+                 "more starts for --universal: the initial state perturbed, e.g. 'd+s=+3,charge=-40;v=0.5'");
+  app.add_option("--universal-samples", u.samples.out,
+                 "with --universal: write perturbed starts drawn from the table's own states to FILE");
+  app.add_option("--samples", u.samples.count, "with --universal-samples: how many")->capture_default_str();
+  app.add_option("--sample-seed", u.samples.seed, "with --universal-samples: the seed")->capture_default_str();
+  app.add_option("--sample-range", u.samples.ranges,
+                 "with --universal-samples: how far from the nominal run (FLUENT=LO:HI[:STEP],...)")->capture_default_str();
+  app.add_option("--policy", u.policy_in, "read the table FILE (checked against DOMAIN PROBLEM)");
+  app.add_option("--state", u.state,
+                 "with --policy: look up this state (a JSON object or a file holding one, over the initial state)");
+  app.add_flag("--verify", u.verify, "with --policy --state: also run blind A* from the state and compare");
+  app.add_option("--export", u.export_out, "with --policy: write the table as JSON lines to FILE");
+  app.add_option("--export-limit", u.export_limit, "with --export: at most N entries (0 = all)");
+  app.get_option("--universal")->excludes("--policy");
   return pddl::parse_and_run(app, argc, argv, "planner",
-                             [&] { return pddl::planner::run(opt, std::cout, std::cerr); });
+                             [&] {
+                               // A table records its grid: one asked for here must be the table's.
+                               if (app.count("--delta")) u.delta_given = opt.search.dt;
+                               if (app.count("--precision")) u.precision_given = opt.search.precision;
+                               return pddl::planner::run(opt, std::cout, std::cerr);
+                             });
 }

@@ -231,7 +231,10 @@ int run(const RunOptions& opt, std::ostream& out, std::ostream& err) {
   }
   nlohmann::json json = {{"domain", opt.domain}, {"problem", opt.problem}, {"rounds", nlohmann::json::array()},
                          {"facts", facts_lines}};
-  const int code = plan(task, facts, opt, json, out, err);
+  // A universal plan (--universal) or a query of one (--policy) instead of a plan.
+  const int code = opt.universal.wanted()
+                       ? universal::run_universal(task, facts, opt.search, opt.universal, opt.quiet, &json, out, err)
+                       : plan(task, facts, opt, json, out, err);
   if (!opt.json_out.empty()) {
     json["exit_code"] = code;
     std::ofstream f(opt.json_out);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "planner/search/search.h"
+#include "planner/universal/universal.h"
 
 namespace pddl::planner {
 
@@ -28,6 +29,7 @@ struct RunOptions {
   bool report = false;
   bool explain = false;  // print what the analysis proved about the task (analysis/task_facts.h)
   bool quiet = false;
+  universal::UniversalOptions universal;  // --universal, --policy (docs/universal.md)
 };
 
 // Returns the process exit code (core/load/exit_codes.h).

@@ -4,4 +4,5 @@
 add_subdirectory(analysis)
 add_subdirectory(heuristics)
 add_subdirectory(search)
+add_subdirectory(universal)
 add_subdirectory(output)
