@@ -7,6 +7,8 @@ add_library(pddl_validator
   trace.cc
   check.cc
   plot_plan.cc
+  policy_run.cc
+  policy_report.cc
 )
 target_include_directories(pddl_validator PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(pddl_validator PUBLIC pddl_core pddl_parser nlohmann_json::nlohmann_json)

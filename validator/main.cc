@@ -17,6 +17,7 @@
 #include "validator/check.h"
 #include "validator/plan_reader.h"
 #include "validator/plot_plan.h"
+#include "validator/policy_report.h"
 #include "validator/trace.h"
 
 namespace {
@@ -32,6 +33,7 @@ struct Args {
   bool verbose = false;
   bool strict = false;
   std::vector<std::string> external_path;
+  pddl::validator::PolicyArgs policy;  // --policy: run a universal plan in closed loop
 };
 
 bool ends_with(const std::string& s, const std::string& tail) {
@@ -91,6 +93,23 @@ int run(const Args& a) {
     sink.print(std::cerr);
     return EXIT_INPUT;
   }
+  static const std::map<std::string, core::IntegratorKind> kinds = {
+      {"auto", core::IntegratorKind::AUTO},   {"exact", core::IntegratorKind::EXACT},
+      {"dp", core::IntegratorKind::DORMAND_PRINCE}, {"rk4", core::IntegratorKind::RK4},
+      {"euler", core::IntegratorKind::EULER}};
+  if (a.policy.wanted()) {
+    // A universal plan as a controller instead of a plan file.
+    sink.print(std::cerr);
+    core::SimOptions so;
+    so.scan_step = a.check.step;
+    so.slack = a.val_slack ? core::tol::kValSlack : a.check.slack;
+    so.integrator = kinds.at(a.integrator);
+    return validator::run_policy(*task, a.policy, so, a.json_out, a.plot_out, a.fluents, std::cout, std::cerr);
+  }
+  if (a.plan.empty()) {
+    std::cerr << "validate: a PLAN file (or --policy TABLE) is needed\n";
+    return EXIT_USAGE;
+  }
   DiagnosticSink plan_sink(a.strict);
   std::optional<validator::Plan> plan = validator::read_plan_file(a.plan, plan_sink);
   if (!plan) {
@@ -99,10 +118,6 @@ int run(const Args& a) {
     return EXIT_INPUT;
   }
   validator::CheckOptions opt = a.check;
-  static const std::map<std::string, core::IntegratorKind> kinds = {
-      {"auto", core::IntegratorKind::AUTO},   {"exact", core::IntegratorKind::EXACT},
-      {"dp", core::IntegratorKind::DORMAND_PRINCE}, {"rk4", core::IntegratorKind::RK4},
-      {"euler", core::IntegratorKind::EULER}};
   opt.integrator = kinds.at(a.integrator);
   opt.ordering = a.ordering == "val" ? core::Ordering::VAL : core::Ordering::SEQUENTIAL;
   if (a.val_slack) opt.slack = core::tol::kValSlack;
@@ -143,7 +158,7 @@ int main(int argc, char** argv) {
   CLI::App app{"Check a PDDL+ plan in continuous time (VAL's reading of plans)"};
   app.add_option("domain", a.domain, "PDDL+ domain file")->required();
   app.add_option("problem", a.problem, "PDDL+ problem file")->required();
-  app.add_option("plan", a.plan, "plan file (VAL, ENHSP, UPMurphi/DiNo, Nyx or sequential)")->required();
+  app.add_option("plan", a.plan, "plan file (VAL, ENHSP, UPMurphi/DiNo, Nyx or sequential); not with --policy");
   app.add_option("--step", a.check.step,
                  "longest stretch between checks of events, invariants, constraints (s)")
       ->check(CLI::PositiveNumber)->capture_default_str();
@@ -183,5 +198,20 @@ int main(int argc, char** argv) {
   app.add_flag("--verbose,-v", a.verbose, "list every happening");
   app.add_flag("--strict", a.strict, "tolerated untidy PDDL becomes an error");
   app.add_option("--external-path", a.external_path, "directory to search for external-function libraries");
+
+  // Closed loop over a universal plan (planner --universal; docs/universal.md).
+  pddl::validator::PolicyArgs& p = a.policy;
+  app.add_option("--policy", p.table, "run the universal-plan TABLE as a controller instead of checking a plan");
+  app.add_option("--perturb", p.perturb, "with --policy: perturb the start, e.g. 'd+s=+3,charge=-40,v=5' (sign: change)");
+  app.add_option("--perturb-at", p.perturb_at,
+                 "with --policy: the decision instant of the perturbation, in s, or 'random' (default 0: the initial state)");
+  app.add_option("--random", p.random, "with --policy: N more runs, perturbed at random within --perturb-range");
+  app.add_option("--seed", p.seed, "with --random: the seed of the draws")->capture_default_str();
+  app.add_option("--perturb-range", p.ranges, "with --random: 'd+s=-3:3,v=-0.5:0.5:0.25,charge=-40:0' (LO:HI[:STEP])");
+  app.add_option("--starts", p.starts, "with --policy: more runs, from the states of FILE (planner --universal-samples)");
+  app.add_option("--cost-tolerance", p.cost_tolerance,
+                 "with --policy: the paid cost agrees with the table within this, relative")->capture_default_str();
+  app.add_option("--plot-runs", p.plot_runs, "with --policy --plot: how many runs to draw")->capture_default_str();
+  app.get_option("--policy")->excludes("plan");
   return pddl::parse_and_run(app, argc, argv, "validate", [&] { return run(a); });
 }

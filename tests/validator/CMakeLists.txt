@@ -5,3 +5,11 @@ pddl_add_rover_test(validator_check_test SOURCES check_test.cc LIBS pddl_validat
 pddl_add_test(validator_cli_test SOURCES validate_cli_test.cc LIBS nlohmann_json::nlohmann_json)
 add_dependencies(validator_cli_test validate)
 target_compile_definitions(validator_cli_test PRIVATE VALIDATE_EXE="$<TARGET_FILE:validate>")
+# The closed loop over a universal plan (validator/policy_run.h); builds its
+# tables with the planner's explorer.
+pddl_add_test(validator_policy_run_test SOURCES policy_run_test.cc LIBS pddl_validator pddl_planner)
+# Universal plans through `planner` and `validate` on the project's rover files.
+pddl_add_rover_test(validator_policy_cli_test SOURCES policy_cli_test.cc LIBS nlohmann_json::nlohmann_json)
+add_dependencies(validator_policy_cli_test validate planner)
+target_compile_definitions(validator_policy_cli_test PRIVATE VALIDATE_EXE="$<TARGET_FILE:validate>"
+  PLANNER_EXE="$<TARGET_FILE:planner>")
