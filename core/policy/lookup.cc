@@ -126,10 +126,10 @@ LookupResult PolicyLookup::look_up(const State& state, bool goal_reached, bool l
   if (!e) return r;
   r.status = LookupStatus::FOUND;
   r.entry = *e;
-  std::ostringstream note;
-  if (r.neighbour) note << "not in its own cell: found in the neighbouring cell across a border; ";
-  if (r.fired_differs) note << "the events fired at this instant were taken from the table's only match; ";
-  r.note = note.str();
+  if (r.neighbour) r.note = "not in its own cell: found in the neighbouring cell across a border";
+  if (r.fired_differs) {
+    r.note += std::string(r.note.empty() ? "" : "; ") + "the events fired at this instant were taken from the table's only match";
+  }
   return r;
 }
 
