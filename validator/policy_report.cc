@@ -73,6 +73,10 @@ std::string cost_text(double c) {
 
 void print_run(std::ostream& out, std::size_t i, const ClosedLoopRun& r, double tolerance) {
   out << "run " << i << ": " << r.start << ": ";
+  if (r.start_invalid) {
+    out << r.message << " (no claim)\n";
+    return;
+  }
   if (!r.start_in_table) {
     out << "start outside the table (no claim); " << to_string(r.outcome) << "\n";
     return;
@@ -95,6 +99,7 @@ json run_json(const core::Task& task, const ClosedLoopRun& r, double tolerance) 
           {"start_time", r.start_time},
           {"start_state", core::policy::state_to_json(task, r.start_state)},
           {"in_table", r.start_in_table},
+          {"start_invalid", r.start_invalid},
           {"table_cost_to_go", r.start_in_table ? num(r.table_cost) : json(nullptr)},
           {"table_says_plan", r.start_in_table && std::isfinite(r.table_cost)},
           {"outcome", to_string(r.outcome)},
@@ -183,12 +188,13 @@ int run_policy(const core::Task& task, const PolicyArgs& a, core::SimOptions sim
     options.record = !plot_out.empty();
     ClosedLoop loop(task, lookup, options);
     const std::vector<ClosedLoopRun> runs = loop.run_all();
-    std::size_t covered = 0, plans = 0, reached = 0, dead = 0, agree = 0, boundary = 0;
+    std::size_t covered = 0, plans = 0, reached = 0, dead = 0, agree = 0, boundary = 0, invalid = 0;
     json jr = json::array();
     for (std::size_t i = 0; i < runs.size(); ++i) {
       const ClosedLoopRun& r = runs[i];
       if (runs.size() <= 50 || !r.agrees(a.cost_tolerance)) print_run(out, i, r, a.cost_tolerance);
       covered += r.start_in_table;
+      invalid += r.start_invalid;
       plans += r.start_in_table && std::isfinite(r.table_cost);
       reached += r.start_in_table && std::isfinite(r.table_cost) && r.outcome == RunOutcome::GOAL;
       dead += r.start_in_table && !std::isfinite(r.table_cost);
@@ -197,8 +203,9 @@ int run_policy(const core::Task& task, const PolicyArgs& a, core::SimOptions sim
       jr.push_back(run_json(task, r, a.cost_tolerance));
     }
     out << "closed loop: " << runs.size() << " runs, " << covered << " starts in the table (" << plans
-        << " with a plan: goal reached in " << reached << "; " << dead << " with none), " << runs.size() - covered
-        << " outside; " << agree << " of " << covered << " agree with the table";
+        << " with a plan: goal reached in " << reached << "; " << dead << " with none), "
+        << runs.size() - covered - invalid << " outside, " << invalid << " not states of the task (a global constraint "
+        << "fails at the start); " << agree << " of " << covered << " agree with the table";
     if (boundary > 0) out << " (" << boundary << " of the others failed a comparison on its exact boundary by rounding)";
     out << "\n";
     if (!json_out.empty()) {

@@ -151,6 +151,15 @@ ClosedLoopRun ClosedLoop::run(const std::vector<core::policy::Perturbation>& p, 
 void ClosedLoop::finish(core::State& s, Arrival arrival, ClosedLoopRun& run) {
   run.start_time = s.time;
   run.start_state = s;
+  for (std::size_t c = 0; c < task_.global_constraints.size(); ++c) {
+    if (sim_.holds(task_.global_constraints[c], s)) continue;
+    // A perturbation can leave the task's states (a negative speed): the
+    // table claims nothing about such a start.
+    run.start_invalid = true;
+    run.outcome = RunOutcome::VIOLATION;
+    run.message = at_text("the start violates global constraint '" + task_.global_constraint_names[c] + "'", s.time);
+    return;
+  }
   const bool goal = sim_.goal_holds(s) && core::policy::goal_counts(lookup_.table().spec.goal_reading, arrival);
   const core::policy::LookupResult r = lookup_.look_up(s, goal);
   run.start_in_table = r.found();

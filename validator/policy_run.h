@@ -69,6 +69,7 @@ struct ClosedLoopRun {
   core::State start_state;
   std::string perturbation;  // as text, empty for none
   bool start_in_table = false;
+  bool start_invalid = false;  // the start violates a global constraint: no state of the task, no claim
   double table_cost = std::numeric_limits<double>::quiet_NaN();  // at the start; +inf: none
   RunOutcome outcome = RunOutcome::OUTSIDE;
   double cost = std::numeric_limits<double>::quiet_NaN();  // metric paid from the start
