@@ -22,8 +22,10 @@ int main(int argc, char** argv) {
   app.add_flag("--strict", opt.strict, "tolerated untidy input becomes an error");
   app.add_option("--delta", opt.search.dt, "planning time step dt in seconds")->check(CLI::PositiveNumber);
   app.add_option("--horizon", opt.search.horizon, "no plan may go past this time (s)")->check(CLI::PositiveNumber);
-  app.add_option("--heuristic", opt.heuristic, "auto (default) | blind | trr | progress (admissible) | goal-count (satisficing)");
-  app.add_flag("--satisficing", opt.satisficing, "greedy best-first search: fast, not optimal");
+  app.add_option("--heuristic", opt.heuristic, "auto (default) | blind | trr | progress (admissible) | goal-count (inadmissible)");
+  app.add_flag("--satisficing", opt.satisficing, "greedy best-first search only: fast, not optimal");
+  app.add_flag("--optimal", opt.optimal, "A* only, no greedy first plan (default: anytime, A* with a greedy first plan "
+                                         "when A* takes more than a second)");
   app.add_option("--precision", opt.search.precision,
                  "merge states whose fluents agree on this grid (approximate; 0 = exact)")->check(CLI::NonNegativeNumber);
   app.add_flag("--no-dominance", opt.no_dominance, "compare every fluent exactly in duplicate detection");
@@ -39,8 +41,12 @@ int main(int argc, char** argv) {
   app.add_option("--validate-step", opt.validate_scan,
                  "longest stretch between condition checks when validating (s)")->check(CLI::PositiveNumber);
   app.add_option("--external-path", opt.external_path, "directory to search for external-function libraries");
-  app.add_flag("--wait-for-goal", opt.search.wait_for_goal,
-               "accept a goal that processes reach after the last action (ENHSP's @PlanEND; not a VAL plan)");
+  bool goal_at_last_step = false;
+  app.add_flag("--goal-at-last-step", goal_at_last_step,
+               "the goal must hold at the plan's last happening, as VAL checks it (default: a goal that processes "
+               "reach while the plan waits is a plan; it ends with '; t: @PlanEND')");
+  bool wait_for_goal = false;
+  app.add_flag("--wait-for-goal", wait_for_goal, "the default (kept for old scripts)");
   app.add_flag("--report", opt.report, "print a timeline of the plan and a summary (like the paper's Tables 2-3)");
   app.add_flag("--explain", opt.explain,
                "print what the planner proved about the task before searching (fluent roles, time shift, landmarks, chains)");
@@ -69,6 +75,7 @@ int main(int argc, char** argv) {
   app.get_option("--universal")->excludes("--policy");
   return pddl::parse_and_run(app, argc, argv, "planner",
                              [&] {
+                               opt.search.wait_for_goal = !goal_at_last_step;
                                // A table records its grid: one asked for here must be the table's.
                                if (app.count("--delta")) u.delta_given = opt.search.dt;
                                if (app.count("--precision")) u.precision_given = opt.search.precision;

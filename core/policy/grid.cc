@@ -39,10 +39,13 @@ bool key_of(const GridSpec& spec, const State& state, bool goal_reached, Fields&
   out[spec.running_field()] = static_cast<std::int64_t>(state.running.size());
   for (std::size_t k = 0; k < state.running.size(); ++k) {
     const RunningAction& r = state.running[k];
-    const std::size_t f = spec.running_field() + 1 + 3 * k;
+    const std::size_t f = spec.running_field() + 1 + GridSpec::kSlotFields * k;
+    const bool unbounded = !std::isfinite(r.duration);  // an open instance with no longest duration
     out[f] = r.action.value() + 1;
-    out[f + 1] = cell_of(r.duration, spec.duration_precision);
-    out[f + 2] = cell_of(r.end() - state.time, spec.duration_precision);
+    out[f + 1] = (r.open ? 1 : 0) | (r.min_open ? 2 : 0) | (r.max_open ? 4 : 0) | (unbounded ? 8 : 0);
+    out[f + 2] = unbounded ? 0 : cell_of(r.duration, spec.duration_precision);
+    out[f + 3] = cell_of(state.time - r.start, spec.duration_precision);
+    out[f + 4] = r.open ? cell_of(r.min_duration, spec.duration_precision) : 0;
   }
   for (std::size_t i = 0; i < spec.fluents.size(); ++i) {
     const FluentGrid& g = spec.fluents[i];
@@ -122,10 +125,12 @@ std::string describe_key(const GridSpec& spec, const Fields& key) {
   o << "}";
   if (key[spec.timed_field()] != 0) o << ", timed effects applied " << key[spec.timed_field()];
   for (std::int64_t k = 0; k < key[spec.running_field()]; ++k) {
-    const std::size_t f = spec.running_field() + 1 + 3 * static_cast<std::size_t>(k);
-    o << ", running " << spec.durative_names[static_cast<std::size_t>(key[f] - 1)] << " ["
-      << static_cast<double>(key[f + 1]) * spec.duration_precision << ", "
-      << static_cast<double>(key[f + 2]) * spec.duration_precision << " left]";
+    const std::size_t f = spec.running_field() + 1 + GridSpec::kSlotFields * static_cast<std::size_t>(k);
+    const double p = spec.duration_precision;
+    o << ", running " << spec.durative_names[static_cast<std::size_t>(key[f] - 1)] << " [";
+    if (key[f + 1] & 1) o << "open, at least " << static_cast<double>(key[f + 4]) * p << ", ";
+    if (key[f + 1] & 8) o << "no longest"; else o << "at most " << static_cast<double>(key[f + 2]) * p;
+    o << ", " << static_cast<double>(key[f + 3]) * p << " elapsed]";
   }
   for (std::size_t i = 0; i < spec.fluents.size(); ++i) {
     const std::size_t f = spec.fluent_field() + 2 * i;

@@ -10,7 +10,9 @@
 //   atoms           the non-derived atoms, 32 to a field
 //   timed           how many timed effects have been applied
 //   running         how many durative actions run, then for each slot its
-//                   action, its duration and the time left, on a fine grid
+//                   action, whether its duration is still open (and its
+//                   bounds' kinds), its longest and least durations and the
+//                   time since it started, on a fine grid
 //   fluents         for each key fluent a status (value, safe, undefined)
 //                   and its cell, round(value / precision)
 //   fired           the events fired at this instant, 32 to a field (last,
@@ -107,7 +109,8 @@ struct GridSpec {
   std::size_t atom_field() const { return 2; }
   std::size_t timed_field() const { return atom_field() + atom_words(); }
   std::size_t running_field() const { return timed_field() + 1; }
-  std::size_t fluent_field() const { return running_field() + 1 + 3 * running_slots; }
+  static constexpr std::size_t kSlotFields = 5;  // action, flags, duration, elapsed, least duration
+  std::size_t fluent_field() const { return running_field() + 1 + kSlotFields * running_slots; }
   std::size_t fired_field() const { return fluent_field() + 2 * fluents.size(); }
   std::size_t atom_words() const { return (atoms.size() + 31) / 32; }
   std::size_t fired_words() const { return (event_names.size() + 31) / 32; }

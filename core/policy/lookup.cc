@@ -14,32 +14,26 @@ constexpr double kBorderZone = 0.25;
 // At most this many fluents are flipped across their borders together.
 constexpr std::size_t kMaxFlips = 6;
 
+// The task's index of the operator a label names (PolicyError if none).
+std::int32_t operator_index(const Task& task, const DecisionLabel& l) {
+  if (l.kind == Snap::Kind::ACTION) {
+    for (std::size_t a = 0; a < task.actions.size(); ++a) {
+      if (task.actions[a].name == l.name) return static_cast<std::int32_t>(a);
+    }
+    throw PolicyError("the table's decision '" + l.name + "' is no action of the task");
+  }
+  for (std::size_t d = 0; d < task.durative_actions.size(); ++d) {
+    if (task.durative_actions[d].name == l.name) return static_cast<std::int32_t>(d);
+  }
+  throw PolicyError("the table's decision '" + to_string(l) + "' is no durative action of the task");
+}
+
 }  // namespace
 
 PolicyLookup::PolicyLookup(const PolicyTable& table, const Task& task) : table_(table), task_(task) {
   table.check_task(task);
   for (const DecisionLabel& l : table.labels) {
-    Snap snap;
-    if (!l.wait && l.kind == Snap::Kind::ACTION) {
-      bool ok = false;
-      for (std::size_t a = 0; a < task.actions.size() && !ok; ++a) {
-        if (task.actions[a].name == l.name) {
-          snap = Snap::action(ActionId(static_cast<std::int32_t>(a)));
-          ok = true;
-        }
-      }
-      if (!ok) throw PolicyError("the table's decision '" + l.name + "' is no action of the task");
-    } else if (!l.wait) {
-      bool ok = false;
-      for (std::size_t d = 0; d < task.durative_actions.size() && !ok; ++d) {
-        if (task.durative_actions[d].name == l.name) {
-          snap = Snap::start(DurativeId(static_cast<std::int32_t>(d)), l.duration);
-          ok = true;
-        }
-      }
-      if (!ok) throw PolicyError("the table's decision '" + l.name + "' is no durative action of the task");
-    }
-    snaps_.push_back(snap);
+    snaps_.push_back(l.wait ? Snap{} : l.snap(operator_index(task, l)));
   }
 }
 

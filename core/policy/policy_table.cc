@@ -116,9 +116,20 @@ class Reader {
 
 }  // namespace
 
+Snap DecisionLabel::snap(std::int32_t index) const {
+  switch (kind) {
+    case Snap::Kind::ACTION: return Snap::action(ActionId(index));
+    case Snap::Kind::START: return open ? Snap::start_open(DurativeId(index)) : Snap::start(DurativeId(index), duration);
+    case Snap::Kind::END: return Snap::end(DurativeId(index));
+  }
+  return {};
+}
+
 std::string to_string(const DecisionLabel& label) {
   if (label.wait) return "wait";
   if (label.kind == Snap::Kind::ACTION) return label.name;
+  if (label.kind == Snap::Kind::END) return "end " + label.name;
+  if (label.open) return label.name + " [open]";
   std::ostringstream o;
   o.precision(17);
   o << label.name << " [" << label.duration << "]";

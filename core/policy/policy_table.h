@@ -45,15 +45,22 @@ inline constexpr std::uint32_t kDecisionGoal = 0xfffffffeU;  // the goal is reac
 inline constexpr std::uint32_t kDecisionNone = 0xffffffffU;  // no goal is reachable
 
 // What a decision does: wait for the next tick, or apply a snap (found by
-// name in the task the table is used with).
+// name in the task the table is used with): an action, a durative start
+// with its duration or with the duration left open, or the end of an open
+// instance.
 struct DecisionLabel {
   bool wait = true;
   Snap::Kind kind = Snap::Kind::ACTION;
   std::string name;  // the ground operator's name ("accelerate"); empty for waiting
-  double duration = 0.0;
+  double duration = 0.0;  // START, closed
+  bool open = false;      // START: the duration is decided by a later END
+
+  // The snap, given the index of the operator named `name`.
+  Snap snap(std::int32_t index) const;
 };
 
-std::string to_string(const DecisionLabel& label);  // "wait", "accelerate", "heat [6]"
+// "wait", "accelerate", "heat [6]", "heat [open]", "end heat"
+std::string to_string(const DecisionLabel& label);
 
 // A digest of the grounded task: names, initial state, and the compiled
 // conditions, effects and rates (static fluents are folded into those, so

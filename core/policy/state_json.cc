@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "core/policy/policy_table.h"
@@ -102,8 +103,16 @@ State state_from_json(const Task& task, const json& j, const State& base) {
     if (j.contains("running")) {
       s.running.clear();
       for (const json& r : j.at("running")) {
-        s.running.push_back({DurativeId(index_of(durative_names(task), r.at("action").get<std::string>(), "durative action")),
-                             r.at("start").get<double>(), r.at("duration").get<double>()});
+        RunningAction a;
+        a.action = DurativeId(index_of(durative_names(task), r.at("action").get<std::string>(), "durative action"));
+        a.start = r.at("start").get<double>();
+        // JSON has no infinity: an open instance with no longest duration is null.
+        a.duration = r.at("duration").is_null() ? std::numeric_limits<double>::infinity() : r.at("duration").get<double>();
+        a.open = r.value("open", false);
+        a.min_duration = r.value("min_duration", 0.0);
+        a.min_open = r.value("min_open", false);
+        a.max_open = r.value("max_open", false);
+        s.running.push_back(a);
       }
     }
     if (j.contains("timed_applied")) s.next_timed_effect = j.at("timed_applied").get<std::uint32_t>();
@@ -124,7 +133,15 @@ json state_to_json(const Task& task, const State& s) {
   }
   for (EventId e : s.fired_now) fired.push_back(task.events[e.index()].name);
   for (const RunningAction& r : s.running) {
-    running.push_back({{"action", task.durative_actions[r.action.index()].name}, {"start", r.start}, {"duration", r.duration}});
+    json jr = {{"action", task.durative_actions[r.action.index()].name}, {"start", r.start},
+               {"duration", std::isfinite(r.duration) ? json(r.duration) : json(nullptr)}};
+    if (r.open) {
+      jr["open"] = true;
+      jr["min_duration"] = r.min_duration;
+      jr["min_open"] = r.min_open;
+      jr["max_open"] = r.max_open;
+    }
+    running.push_back(jr);
   }
   return {{"time", s.time}, {"atoms", atoms}, {"fluents", fluents}, {"fired", fired}, {"running", running},
           {"timed_applied", s.next_timed_effect}};

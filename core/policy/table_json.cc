@@ -9,22 +9,39 @@ namespace {
 
 using nlohmann::json;
 
-const char* kind_name(Snap::Kind k) { return k == Snap::Kind::ACTION ? "action" : "start"; }
+const char* kind_name(Snap::Kind k) {
+  switch (k) {
+    case Snap::Kind::ACTION: return "action";
+    case Snap::Kind::START: return "start";
+    case Snap::Kind::END: return "end";
+  }
+  return "?";
+}
 
 json label_json(const DecisionLabel& l) {
   if (l.wait) return {{"kind", "wait"}};
-  return {{"kind", kind_name(l.kind)}, {"name", l.name}, {"duration", l.duration}};
+  json j = {{"kind", kind_name(l.kind)}, {"name", l.name}, {"duration", l.duration}};
+  if (l.open) j["open"] = true;
+  return j;
 }
 
 DecisionLabel label_from_json(const json& j) {
   DecisionLabel l;
   const std::string kind = j.at("kind").get<std::string>();
   if (kind == "wait") return l;
-  if (kind != "action" && kind != "start") throw PolicyError("unknown decision kind '" + kind + "'");
   l.wait = false;
-  l.kind = kind == "action" ? Snap::Kind::ACTION : Snap::Kind::START;
+  if (kind == "action") {
+    l.kind = Snap::Kind::ACTION;
+  } else if (kind == "start") {
+    l.kind = Snap::Kind::START;
+  } else if (kind == "end") {
+    l.kind = Snap::Kind::END;
+  } else {
+    throw PolicyError("unknown decision kind '" + kind + "'");
+  }
   l.name = j.at("name").get<std::string>();
   l.duration = j.at("duration").get<double>();
+  l.open = j.value("open", false);
   return l;
 }
 

@@ -15,10 +15,20 @@ namespace pddl::core {
 
 // One running instance of a durative action, started at `start` with the
 // ?duration `duration`. Its end snap is due at end().
+//
+// An open instance (the planner's: its duration is a decision taken later)
+// may end by an explicit end snap at any instant its duration constraints
+// allow, evaluated when it started: elapsed time >= min_duration (> when
+// min_open) and <= duration (< when max_open). If nothing ends it, it ends
+// at end(), its longest duration (never, when that is infinite).
 struct RunningAction {
   DurativeId action;
   double start = 0.0;
   double duration = 0.0;
+  double min_duration = 0.0;  // open only
+  bool open = false;
+  bool min_open = false;
+  bool max_open = false;
   double end() const { return start + duration; }
   bool operator==(const RunningAction&) const = default;
 };
@@ -37,6 +47,11 @@ struct State {
   // Events that fired at `time` (an event may fire at most once per
   // instant); cleared as soon as time moves on.
   std::vector<EventId> fired_now;
+  // With SimOptions::val_happenings only: the plan snaps applied at `time`
+  // (kind << 30 | index), and how many events had fired at `time` before
+  // the first of them; cleared as soon as time moves on [ValHappenings].
+  std::vector<std::uint32_t> snapped_now;
+  std::uint32_t fired_before_snaps = 0;
 
   bool operator==(const State&) const = default;
 };

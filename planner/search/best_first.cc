@@ -33,10 +33,13 @@ void BestFirstSearch::consider(std::int32_t parent, const Label& label, const co
       return;
     }
   }
+  if (!greedy() && !negative_ && g + h >= upper_bound_ - 1e-9) {  // cannot beat the known plan
+    ++stats_.dead_ends;
+    return;
+  }
   NodeInfo info{g, h, s.time, parent, label, false, false, !s.fired_now.empty(), ends_now};
   const StateId id = space_.add(s, info);
-  const bool greedy = options_.mode == SearchMode::SATISFICING;
-  open_.push({greedy ? h : g + h, greedy ? g : h, seq_++, id.value()});
+  open_.push({greedy() ? h : g + h, greedy() ? g : h, seq_++, id.value()});
 }
 
 // The root, a snap, or time passing that ends a durative action exactly
@@ -46,6 +49,14 @@ bool BestFirstSearch::goal_at_a_happening(StateId id) const {
   const NodeInfo& node = space_.node(id);
   if (options_.wait_for_goal || node.parent < 0 || node.label.kind == Label::Kind::SNAP) return true;
   return node.ends_now;
+}
+
+// A goal state: the goal holds where the reading allows it, and no open
+// instance still runs (its end is a decision the plan must take).
+bool BestFirstSearch::is_goal(StateId id, const core::State& s) const {
+  for (const core::RunningAction& r : s.running)
+    if (r.open) return false;
+  return sim_.goal_holds(s) && goal_at_a_happening(id);
 }
 
 void BestFirstSearch::expand(StateId id, const core::State& s) {
@@ -62,6 +73,7 @@ void BestFirstSearch::expand(StateId id, const core::State& s) {
 SearchEngine::Step BestFirstSearch::step() {
   while (!open_.empty()) {
     const OpenEntry top = open_.top();
+    if (!greedy() && !negative_ && top.primary >= upper_bound_ - 1e-9) return Step::DONE;  // the known plan is optimal
     open_.pop();
     const StateId id(top.id);
     NodeInfo& node = space_.node(id);
@@ -74,7 +86,7 @@ SearchEngine::Step BestFirstSearch::step() {
     stats_.last_f = top.primary;
     space_.state(id, current_);
     space_.release(id);
-    if (sim_.goal_holds(current_) && goal_at_a_happening(id)) {
+    if (is_goal(id, current_)) {
       if (node.g < best_g_) {
         best_g_ = node.g;
         best_goal_ = id;

@@ -16,7 +16,9 @@
 
 namespace pddl::planner {
 
-enum class SearchMode : std::uint8_t { OPTIMAL, SATISFICING };
+// OPTIMAL: A*. SATISFICING: greedy best-first. ANYTIME: A*, with a greedy
+// first plan when A* takes a while (anytime.h).
+enum class SearchMode : std::uint8_t { OPTIMAL, SATISFICING, ANYTIME };
 
 struct SearchOptions {
   SearchMode mode = SearchMode::OPTIMAL;
@@ -26,16 +28,26 @@ struct SearchOptions {
   double time_limit = std::numeric_limits<double>::infinity();  // seconds of search
   std::size_t memory_limit_mb = 0;  // 0 = none
   double progress_interval = 5.0;   // seconds between progress lines
-  // VAL checks the goal at the plan's last happening, so by default a goal
-  // state counts only if the step into it was a snap (or a durative end
-  // falling on the tick): a goal that a process reaches while the plan just
-  // waits is not expressible in a VAL plan. true accepts such states too
-  // (ENHSP's @PlanEND reading); the plan then holds only with `validate
-  // --end-time`.
-  bool wait_for_goal = false;
+  // ANYTIME: seconds of A* before greedy search looks for a first plan
+  // (at most a tenth of the time limit).
+  double greedy_after = 1.0;
+  // A goal that processes reach while the plan waits after its last step is
+  // a plan (ENHSP's @PlanEND reading); the written plan then declares its
+  // end in a comment (`; t: @PlanEND`) that `validate` reads. false
+  // (--goal-at-last-step): a goal state counts only at a happening, as VAL
+  // checks it: the step into it was a snap, or a durative end on the tick.
+  bool wait_for_goal = true;
   // Keep only a 64-bit signature of each stored state's key (state_registry.h):
   // less memory, and a reported chance of wrongly pruning a state.
   bool hash_compaction = false;
+  // Instances of one ground durative action that may run at once (successors.h).
+  int self_overlap = 1;
+  // Skip ticks where waiting is the only choice (successors.h).
+  bool jump = true;
+  // The snaps of one instant must form one VAL happening (no two interfere,
+  // none after events that an earlier one triggered), so that the written
+  // plan gives them one time [ValHappenings] (core/sim/simulator.h).
+  bool val_happenings = false;
   std::function<void(const std::string&)> progress;  // nullptr = quiet
 };
 
@@ -67,6 +79,8 @@ struct SearchStatistics {
   std::size_t peak_rss_kb = 0;
   std::size_t registry_bytes = 0;
   double last_f = 0.0;
+  double first_plan_cost = std::numeric_limits<double>::quiet_NaN();  // ANYTIME: the first plan's cost
+  double first_plan_seconds = std::numeric_limits<double>::quiet_NaN();  // and when it was found
   std::vector<std::pair<std::int64_t, std::string>> prune_reasons;
   // Time-shift dominance (time_shift.h): on, or why it is off.
   double omission_probability = 0.0;  // hash compaction's collision bound
@@ -81,6 +95,9 @@ struct SearchResult {
   double metric = std::numeric_limits<double>::quiet_NaN();  // metric value at the goal
   double end_time = 0.0;
   bool optimal = false;           // proven optimal on the discretised model
+  // A lower bound on the optimum (ANYTIME stopped by a limit: the least f
+  // open); NaN when not known. cost - lower_bound is the proven gap.
+  double lower_bound = std::numeric_limits<double>::quiet_NaN();
   bool negative_increments = false;
   std::string initial_violation;  // INITIAL_STATE_INVALID: why
   SearchStatistics stats;

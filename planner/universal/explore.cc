@@ -102,8 +102,11 @@ std::uint32_t Explorer::fine_check(const core::State& s) const {
 
 std::uint32_t Explorer::label_of(const Label& label) {
   if (label.kind != Label::Kind::SNAP) return 0;
-  const auto k = std::make_tuple(static_cast<int>(label.snap.kind), label.snap.index,
-                                 std::bit_cast<std::uint64_t>(label.snap.duration));
+  // An open start's label carries its longest duration for printing; the
+  // snap is the same whatever it is.
+  const double duration = label.snap.open ? 0.0 : label.snap.duration;
+  const auto k = std::make_tuple(static_cast<int>(label.snap.kind) * 2 + (label.snap.open ? 1 : 0), label.snap.index,
+                                 std::bit_cast<std::uint64_t>(duration));
   auto [it, fresh] = label_ids_.try_emplace(k, static_cast<std::uint32_t>(g_.labels.size()));
   if (fresh) g_.labels.push_back(label);
   return it->second;
@@ -261,6 +264,8 @@ std::string label_name(const core::Task& task, const Label& label) {
   if (label.kind != Label::Kind::SNAP) return "wait";
   const std::string& name = core::snap_name(task, label.snap);
   if (label.snap.kind == core::Snap::Kind::ACTION) return name;
+  if (label.snap.kind == core::Snap::Kind::END) return "end " + name;
+  if (label.snap.open) return name + " [open]";
   std::ostringstream o;
   o.precision(17);
   o << name << " [" << label.snap.duration << "]";

@@ -109,7 +109,7 @@ ExploredGraph explore(const core::Task& task, core::Simulator& sim, const core::
 core::State reconstruct(const core::Task& task, core::Simulator& sim, const ExploredGraph& graph, std::uint32_t id,
                         double horizon);
 
-// The label's name as a plan writes it ("wait", "accelerate", "heat [6]").
+// The label's name ("wait", "accelerate", "heat [6]", "heat [open]", "end heat").
 std::string label_name(const core::Task& task, const Label& label);
 
 }  // namespace pddl::planner::universal

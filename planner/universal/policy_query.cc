@@ -114,6 +114,7 @@ SearchResult blind_search_from(const core::Task& task, const TaskFacts& facts, c
   rebased.initial_atoms = state.atoms;
   rebased.initial_values = state.values;
   SearchOptions so = search;
+  so.mode = SearchMode::OPTIMAL;  // A* to the proven optimum, not the anytime default
   so.horizon = search.horizon - state.time;
   so.progress = nullptr;
   const TaskFacts f = analyse_task(rebased, {so.horizon, facts.options.dominance});

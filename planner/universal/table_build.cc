@@ -27,6 +27,7 @@ core::policy::PolicyTable make_table(const core::Task& task, ExploredGraph& g, c
       d.kind = l.snap.kind;
       d.name = core::snap_name(task, l.snap);
       d.duration = l.snap.duration;
+      d.open = l.snap.open;
     }
     t.labels.push_back(d);
   }
