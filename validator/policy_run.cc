@@ -55,7 +55,7 @@ void ClosedLoop::sample(const core::State& s, ClosedLoopRun& run) const {
 // One decision at the current instant; false when the run has ended.
 bool ClosedLoop::decide(core::State& s, Arrival& arrival, std::size_t& snaps_here, ClosedLoopRun& run) {
   const core::policy::GridSpec& spec = lookup_.table().spec;
-  const bool goal = sim_.goal_holds(s) && core::policy::goal_counts(spec.goal_reading, arrival);
+  const bool goal = core::policy::goal_reached(sim_, s, spec.goal_reading, arrival);
   const core::policy::LookupResult r = lookup_.look_up(s, goal);
   run.max_offset_cells = std::max(run.max_offset_cells, r.max_offset_cells);
   if (r.neighbour) ++run.neighbour_lookups;
@@ -160,7 +160,7 @@ void ClosedLoop::finish(core::State& s, Arrival arrival, ClosedLoopRun& run) {
     run.message = at_text("the start violates global constraint '" + task_.global_constraint_names[c] + "'", s.time);
     return;
   }
-  const bool goal = sim_.goal_holds(s) && core::policy::goal_counts(lookup_.table().spec.goal_reading, arrival);
+  const bool goal = core::policy::goal_reached(sim_, s, lookup_.table().spec.goal_reading, arrival);
   const core::policy::LookupResult r = lookup_.look_up(s, goal);
   run.start_in_table = r.found();
   if (r.found()) run.table_cost = r.entry.cost;

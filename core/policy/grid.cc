@@ -11,6 +11,13 @@ bool goal_counts(GoalReading reading, Arrival arrival) {
   return arrival != Arrival::WAIT;
 }
 
+bool goal_reached(const Simulator& sim, const State& state, GoalReading reading, Arrival arrival) {
+  for (const RunningAction& r : state.running) {
+    if (r.open) return false;
+  }
+  return goal_counts(reading, arrival) && sim.goal_holds(state);
+}
+
 std::size_t GridSpec::field_count() const { return fired_field() + fired_words(); }
 
 namespace {

@@ -31,6 +31,7 @@
 #include <string>
 #include <vector>
 
+#include "core/sim/simulator.h"
 #include "core/task/ids.h"
 #include "core/task/state.h"
 #include "core/task/task.h"
@@ -84,9 +85,15 @@ enum class GoalReading : std::uint8_t { AT_HAPPENING = 0, ANY = 1 };
 // How the state at hand was reached: the goal field depends on it.
 enum class Arrival : std::uint8_t { START, SNAP, WAIT, WAIT_ENDING_ACTION };
 
-// Does a goal state reached this way count as reaching the goal? The one
-// place that says so (the explorer and the controller both ask it).
+// Does a goal state reached this way count as reaching the goal?
 bool goal_counts(GoalReading reading, Arrival arrival);
+
+// Is the goal reached in `state`, arrived at this way? The one place that
+// says so (the explorer, the lookup's callers and the controller all ask
+// it): the goal holds, it counts where the state was reached, and no open
+// durative instance runs (its end is a decision a plan must still take;
+// the search's goal test, planner/search/best_first.cc, reads it the same way).
+bool goal_reached(const Simulator& sim, const State& state, GoalReading reading, Arrival arrival);
 
 // What a key holds and at which resolution. Recorded in the table header,
 // and checked against the task the table is used with.

@@ -53,7 +53,7 @@ class PolicyLookup {
   PolicyLookup(const PolicyTable& table, const Task& task);
 
   // `goal_reached`: the goal holds at `state` and counts there
-  // (goal_counts()); the caller knows how the state was reached.
+  // (goal_reached()); the caller knows how the state was reached.
   LookupResult look_up(const State& state, bool goal_reached, bool loose_fired = false) const;
 
   // The snap of a decision (not for waiting, the goal or none).

@@ -113,7 +113,7 @@ std::uint32_t Explorer::label_of(const Label& label) {
 }
 
 std::uint32_t Explorer::intern(const core::State& s, Arrival arrival, std::uint32_t from) {
-  const bool goal = sim_.goal_holds(s) && core::policy::goal_counts(g_.spec.goal_reading, arrival);
+  const bool goal = core::policy::goal_reached(sim_, s, g_.spec.goal_reading, arrival);
   if (!core::policy::key_of(g_.spec, s, goal, key_)) {
     throw std::runtime_error("a state runs more durative actions at once than the table has slots for");
   }
@@ -247,8 +247,7 @@ core::State reconstruct(const core::Task& task, core::Simulator& sim, const Expl
     core::State next;
     successors.generate(s, prunes, [&](const Label& label, const core::State& succ) {
       if (found) return;
-      const bool goal = sim.goal_holds(succ) &&
-                        core::policy::goal_counts(g.spec.goal_reading, arrival_of(label, s, succ));
+      const bool goal = core::policy::goal_reached(sim, succ, g.spec.goal_reading, arrival_of(label, s, succ));
       if (core::policy::key_of(g.spec, succ, goal, key) && key == want) {
         found = true;
         next = succ;

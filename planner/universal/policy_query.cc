@@ -137,7 +137,7 @@ int query_policy(const core::Task& task, const TaskFacts& facts, const SearchOpt
   if (opt.state.empty()) return EXIT_SOLVED;
   core::Simulator sim(task, planner_sim_options());
   const core::State s = state_named(task, t.spec, sim, read_state_json(opt.state));
-  const bool goal = sim.goal_holds(s) && core::policy::goal_counts(t.spec.goal_reading, core::policy::Arrival::START);
+  const bool goal = core::policy::goal_reached(sim, s, t.spec.goal_reading, core::policy::Arrival::START);
   const core::policy::LookupResult r = lookup.look_up(s, goal, true);
   out << core::policy::describe(lookup, r);
   if (out_json) {

@@ -21,6 +21,7 @@
 #include "tests/planner/cart.h"
 #include "tests/planner/planner_test_util.h"
 #include "tests/planner/shuttle.h"
+#include "tests/planner/timed_tasks.h"
 #include "tests/planner/universal/universal_tasks.h"
 
 namespace pddl::planner::testing {
@@ -45,7 +46,10 @@ std::vector<Case> cases() {
           {"pump", kPumpDomain, kPumpProblem, 8.0},
           {"oven", kOvenDomain, kOvenProblem, 8.0},
           {"harvest", kHarvestDomain, kHarvestProblem, 5.0},
-          {"warm-by-waiting", kWarmDomain, kWarmProblem, 6.0, GoalReading::ANY}};
+          {"warm-by-waiting", kWarmDomain, kWarmProblem, 6.0, GoalReading::ANY},
+          {"ranged-heater", kHeaterDomain, kHeaterProblem, 8.0},
+          {"valve", kValveDomain, kValveProblem, 8.0, GoalReading::ANY},
+          {"door", kDoorDomain, kDoorProblem, 10.0}};
 }
 
 struct Built {
@@ -89,8 +93,8 @@ TEST_P(Universal, EveryStateHasItsExhaustiveCostToGo) {
   }
   // The reference: exhaustive enumeration of every path (planner_test_util.h),
   // independent of the grid, the layering by ticks and the backward pass. It
-  // counts a goal wherever it holds, so the tasks reach theirs by snaps,
-  // except the one built with the ANY reading.
+  // counts a goal wherever it holds (with no open durative instance), so the
+  // tasks reach theirs by snaps, except those built with the ANY reading.
   std::map<Fields, double> reference;
   Enumerator enumerator(task, 1.0, c.horizon, 8);
   int ruled_dead = 0;
@@ -102,7 +106,8 @@ TEST_P(Universal, EveryStateHasItsExhaustiveCostToGo) {
       ++ruled_dead;
       return;
     }
-    ASSERT_TRUE(core::policy::key_of(b.spec, s, enumerator.sim().goal_holds(s), key));
+    const bool goal = core::policy::goal_reached(enumerator.sim(), s, GoalReading::ANY, core::policy::Arrival::START);
+    ASSERT_TRUE(core::policy::key_of(b.spec, s, goal, key));
     auto [it, fresh] = reference.emplace(key, cost);
     if (!fresh) it->second = std::min(it->second, cost);  // fewer snaps used here: the lower value
   });
