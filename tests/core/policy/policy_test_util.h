@@ -12,26 +12,30 @@ inline const char* kHeaterDomain = R"(
 (define (domain heater)
   (:requirements :fluents :processes :events :negative-preconditions)
   (:predicates (on) (done))
-  (:functions (temp) (clock) (battery))
+  (:functions (temp) (clock) (battery) (threshold))
   (:constraint reserve :parameters () :condition (>= (battery) 0))
   (:action switch-on :parameters () :precondition (not (on)) :effect (on))
   (:action switch-off :parameters () :precondition (on) :effect (not (on)))
-  (:action finish :parameters () :precondition (and (>= (temp) 3) (not (on))) :effect (done))
+  (:action finish :parameters () :precondition (and (>= (temp) (threshold)) (not (on))) :effect (done))
   (:process time :parameters () :precondition () :effect (increase (clock) (* #t 1)))
   (:process heat :parameters () :precondition (on)
     :effect (and (increase (temp) (* #t 1)) (decrease (battery) (* #t 1))))
   (:event overheat :parameters () :precondition (>= (temp) 10) :effect (assign (temp) 0)))
 )";
 
-inline std::string heater_problem(const std::string& name = "warm", const std::string& goal_temp = "3") {
+// `threshold` is a static fluent: the grounder folds it into finish's
+// precondition, so only the compiled code tells two such problems apart.
+inline std::string heater_problem(const std::string& name = "warm", const std::string& goal_temp = "3",
+                                  const std::string& threshold = "3") {
   return "(define (problem " + name + ") (:domain heater)"
-         "  (:init (= (temp) 0) (= (clock) 0) (= (battery) 50))"
+         "  (:init (= (temp) 0) (= (clock) 0) (= (battery) 50) (= (threshold) " + threshold + "))"
          "  (:goal (and (done) (>= (temp) " + goal_temp + ")))"
          "  (:metric minimize (total-time)))";
 }
 
-inline Task heater_task(const std::string& name = "warm", const std::string& goal_temp = "3") {
-  core::testing::Loaded l = core::testing::ground_text(kHeaterDomain, heater_problem(name, goal_temp));
+inline Task heater_task(const std::string& name = "warm", const std::string& goal_temp = "3",
+                        const std::string& threshold = "3") {
+  core::testing::Loaded l = core::testing::ground_text(kHeaterDomain, heater_problem(name, goal_temp, threshold));
   if (!l.task) throw std::runtime_error("the heater task does not ground");
   return std::move(*l.task);
 }

@@ -129,6 +129,9 @@ TEST(PolicyTable, RefusesATaskItWasNotBuiltFor) {
   } catch (const PolicyError& e) {
     EXPECT_NE(std::string(e.what()).find("digest"), std::string::npos) << e.what();
   }
+  // The same names and goal, another value of a static fluent, which the
+  // grounder folds into an action's precondition.
+  EXPECT_THROW(t.check_task(heater_task("warm", "3", "5")), PolicyError);
   // A lookup on a mismatched task refuses to start.
   EXPECT_THROW(PolicyLookup(t, heater_task("warm", "4")), PolicyError);
 }

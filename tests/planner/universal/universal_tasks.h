@@ -5,6 +5,8 @@
 //            (preheating first makes a shorter bake enough: 5 instead of 6)
 //   harvest  a maximised metric: negative increments within an instant
 //   warm     a goal that a process reaches while the plan only waits
+//   drone    a battery that binds (flying fast drains it as v^2), so its
+//            safe level separates states until late
 #pragma once
 
 namespace pddl::planner::testing {
@@ -80,6 +82,29 @@ inline const char* kWarmProblem = R"(
   (:init (= (temp) 0))
   (:goal (>= (temp) 3))
   (:metric minimize (total-time)))
+)";
+
+inline const char* kDroneDomain = R"(
+(define (domain drone)
+  (:requirements :fluents :negative-preconditions :processes)
+  (:predicates (flying) (landed))
+  (:functions (x) (v) (battery) (energy))
+  (:constraint limits :parameters () :condition (and (>= (v) 0) (<= (v) 2) (>= (battery) 0)))
+  (:action take-off :parameters () :precondition (and (not (flying)) (not (landed))) :effect (flying))
+  (:action faster :parameters () :precondition (and (flying) (< (v) 2)) :effect (increase (v) 1))
+  (:action slower :parameters () :precondition (and (flying) (> (v) 0)) :effect (decrease (v) 1))
+  (:action land :parameters () :precondition (and (flying) (= (v) 0) (>= (x) 4))
+    :effect (and (landed) (not (flying))))
+  (:process fly :parameters () :precondition (flying)
+    :effect (and (increase (x) (* #t (v))) (decrease (battery) (* #t (* (v) (v))))
+                 (increase (energy) (* #t (+ 1 (v)))))))
+)";
+
+inline const char* kDroneProblem = R"(
+(define (problem hop) (:domain drone)
+  (:init (= (x) 0) (= (v) 0) (= (battery) 6) (= (energy) 0))
+  (:goal (landed))
+  (:metric minimize (energy)))
 )";
 
 }  // namespace pddl::planner::testing

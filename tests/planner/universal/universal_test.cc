@@ -49,7 +49,8 @@ std::vector<Case> cases() {
           {"warm-by-waiting", kWarmDomain, kWarmProblem, 6.0, GoalReading::ANY},
           {"ranged-heater", kHeaterDomain, kHeaterProblem, 8.0},
           {"valve", kValveDomain, kValveProblem, 8.0, GoalReading::ANY},
-          {"door", kDoorDomain, kDoorProblem, 10.0}};
+          {"door", kDoorDomain, kDoorProblem, 10.0},
+          {"drone", kDroneDomain, kDroneProblem, 8.0}};
 }
 
 struct Built {
