@@ -19,27 +19,40 @@ using nlohmann::json;
 const char* const kColours[] = {"#000000", "#d62728", "#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e",
                                 "#8c564b", "#e377c2", "#17becf", "#7f7f7f"};
 
-// Every line's "state", over the initial state (a whole state names every member).
-std::vector<core::State> read_starts(const core::Task& task, const std::string& path) {
+// "d -2.25, v -1.5": a sample line's "perturbation" object, changes that are not 0.
+std::string change_text(const json& j) {
+  std::ostringstream o;
+  o << std::setprecision(4);
+  for (const auto& [name, v] : j.items()) {
+    if (!v.is_number() || v.get<double>() == 0.0) continue;
+    o << (o.tellp() > 0 ? ", " : "") << name << " " << (v.get<double>() > 0 ? "+" : "") << v.get<double>();
+  }
+  return o.str();
+}
+
+// Every line's "state", over the initial state (a whole state names every
+// member), and its "perturbation" as text.
+void read_starts(const core::Task& task, const std::string& path, ClosedLoopOptions& o) {
   std::ifstream in(path);
   if (!in) throw core::policy::PolicyError("--starts: cannot read " + path);
   core::Simulator sim(task);
   const core::State base = sim.initial_state();
-  std::vector<core::State> out;
   std::size_t n = 0;
   for (std::string line; std::getline(in, line);) {
     ++n;
     if (line.empty()) continue;
     try {
-      out.push_back(core::policy::state_from_json(task, json::parse(line).at("state"), base));
+      const json j = json::parse(line);
+      o.starts.push_back(core::policy::state_from_json(task, j.at("state"), base));
+      o.start_labels.push_back(j.contains("perturbation") ? change_text(j["perturbation"]) : "");
     } catch (const json::exception& e) {
       throw core::policy::PolicyError(path + ":" + std::to_string(n) + ": " + e.what());
     }
   }
-  return out;
 }
 
 ClosedLoopOptions loop_options(const core::Task& task, const PolicyArgs& a, core::SimOptions sim) {
+  // (Samples of time passing for the plot are added by ClosedLoop.)
   ClosedLoopOptions o;
   sim.ordering = core::Ordering::VAL;
   o.sim = sim;
@@ -59,7 +72,7 @@ ClosedLoopOptions loop_options(const core::Task& task, const PolicyArgs& a, core
     if (o.perturb_at < 0.0) throw core::policy::PolicyError("--perturb-at must not be negative");
   }
   o.cost_tolerance = a.cost_tolerance;
-  if (!a.starts.empty()) o.starts = read_starts(task, a.starts);
+  if (!a.starts.empty()) read_starts(task, a.starts, o);
   return o;
 }
 
@@ -114,6 +127,15 @@ json run_json(const core::Task& task, const ClosedLoopRun& r, double tolerance) 
           {"max_offset_cells", r.max_offset_cells}};
 }
 
+// "from t=9: d -2.25, v -1.5, charge -37.4; cost to go 1106.7, paid 1106.7"
+std::string legend(const ClosedLoopRun& r) {
+  std::ostringstream o;
+  o << std::setprecision(4) << "from t=" << r.start_time << ": "
+    << (r.perturbation.empty() ? std::string("the nominal state") : r.perturbation) << "; cost to go "
+    << cost_text(r.table_cost) << ", paid " << cost_text(r.cost) << " (" << to_string(r.outcome) << ")";
+  return o.str();
+}
+
 }  // namespace
 
 void write_runs_svg(std::ostream& out, const core::Task& task, const std::vector<ClosedLoopRun>& runs,
@@ -140,7 +162,7 @@ void write_runs_svg(std::ostream& out, const core::Task& task, const std::vector
   opt.time_label = "time (s)";
   const PlotGeometry geo(panels, opt);
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\""
-      << opt.width << "\" height=\"" << geo.height() << "\" font-family=\"sans-serif\" font-size=\"11\">\n"
+      << opt.width << "\" height=\"" << geo.height() + 16 * static_cast<double>(runs.size()) + 8 << "\" font-family=\"sans-serif\" font-size=\"11\">\n"
       << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n<text x=\"" << opt.margin_left
       << "\" y=\"18\" font-size=\"14\" font-weight=\"bold\">" << title << "</text>\n";
   const double left = opt.margin_left, right = opt.width - opt.margin_right;
@@ -161,9 +183,12 @@ void write_runs_svg(std::ostream& out, const core::Task& task, const std::vector
             << format_number(t) << "</text>\n";
       }
     }
-    for (std::size_t i = 0; i < runs.size(); ++i) {
+    // The nominal run (black) last, on top of the others.
+    for (std::size_t n = runs.size(); n-- > 0;) {
+      const std::size_t i = (n + 1) % runs.size();
       const ClosedLoopRun& r = runs[i];
-      out << "<polyline fill=\"none\" stroke-width=\"1.5\" stroke=\"" << kColours[i % 10] << "\" points=\"";
+      out << "<polyline fill=\"none\" stroke-width=\"" << (i == 0 ? 2.5 : 1.5) << "\" stroke=\"" << kColours[i % 10]
+          << "\" points=\"";
       for (std::size_t k = 0; k < r.times.size(); ++k) {
         out << geo.x_of(r.times[k]) << "," << geo.y_of(p, r.values[k][vars[p]]) << " ";
       }
@@ -175,7 +200,13 @@ void write_runs_svg(std::ostream& out, const core::Task& task, const std::vector
     }
   }
   out << "<text x=\"" << (left + right) / 2 << "\" y=\"" << geo.height() - 8 << "\" text-anchor=\"middle\">"
-      << opt.time_label << "</text>\n</svg>\n";
+      << opt.time_label << "</text>\n";
+  // The legend: one line per run, in its colour, under the plot.
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    out << "<text x=\"" << left << "\" y=\"" << geo.height() + 16 * static_cast<double>(i) + 10 << "\" fill=\""
+        << kColours[i % 10] << "\">" << (i == 0 ? std::string("nominal run") : legend(runs[i])) << "</text>\n";
+  }
+  out << "</svg>\n";
 }
 
 int run_policy(const core::Task& task, const PolicyArgs& a, core::SimOptions sim, const std::string& json_out,

@@ -36,9 +36,30 @@ bool ClosedLoopRun::agrees(double tolerance) const {
   return outcome == RunOutcome::GOAL && std::fabs(cost - table_cost) <= tolerance * std::max(1.0, std::fabs(table_cost));
 }
 
+namespace {
+
+core::SimOptions with_trace(core::SimOptions o, const ClosedLoopOptions& c) {
+  if (c.record) o.trace_step = c.record_step;
+  return o;
+}
+
+}  // namespace
+
+void ClosedLoop::Recorder::on_sample(double time, const core::State& state) {
+  if (!run) return;
+  run->times.push_back(time);
+  run->values.push_back(state.values);
+}
+
+void ClosedLoop::Recorder::on_happening(core::Subject, std::int32_t, double time, const core::State& state) {
+  on_sample(time, state);
+}
+
 ClosedLoop::ClosedLoop(const core::Task& task, const core::policy::PolicyLookup& lookup,
                        const ClosedLoopOptions& options)
-    : task_(task), lookup_(lookup), options_(options), sim_(task, options.sim) {}
+    : task_(task), lookup_(lookup), options_(options), sim_(task, with_trace(options.sim, options)) {
+  if (options_.record) sim_.set_trace(&recorder_);
+}
 
 double ClosedLoop::path_metric(const core::State& s) const {
   if (!task_.metric) return s.time;
@@ -124,6 +145,7 @@ bool ClosedLoop::drive(core::State& s, Arrival& arrival, double pause_at, Closed
 
 ClosedLoopRun ClosedLoop::run(const std::vector<core::policy::Perturbation>& p, double at) {
   ClosedLoopRun run;
+  recorder_.run = nullptr;  // the nominal prefix is not this run's
   core::State s = sim_.initial_state();
   Arrival arrival = Arrival::START;
   const core::Outcome o = sim_.start(s);
@@ -139,6 +161,7 @@ ClosedLoopRun ClosedLoop::run(const std::vector<core::policy::Perturbation>& p, 
   }
   run.times.clear();
   run.values.clear();
+  recorder_.run = &run;
   if (!p.empty()) {
     core::policy::apply_perturbation(p, s);
     run.perturbation = core::policy::to_string(p);
@@ -165,7 +188,9 @@ void ClosedLoop::finish(core::State& s, Arrival arrival, ClosedLoopRun& run) {
   run.start_in_table = r.found();
   if (r.found()) run.table_cost = r.entry.cost;
   const double metric0 = path_metric(s);
+  recorder_.run = &run;
   drive(s, arrival, -1.0, run);
+  recorder_.run = nullptr;
   run.end_time = s.time;
   run.cost = path_metric(s) - metric0;
 }
@@ -194,8 +219,10 @@ std::vector<ClosedLoopRun> ClosedLoop::run_all() {
     runs.push_back(run(core::policy::random_perturbation(options_.ranges, options_.seed, i), at));
   }
   for (std::size_t i = 0; i < options_.starts.size(); ++i) {
-    runs.push_back(run_from(options_.starts[i], "start " + std::to_string(i) + " of the file at t=" +
-                                                    std::to_string(options_.starts[i].time)));
+    std::ostringstream label;
+    label << "start " << i << " of the file at t=" << options_.starts[i].time;
+    runs.push_back(run_from(options_.starts[i], label.str()));
+    if (i < options_.start_labels.size()) runs.back().perturbation = options_.start_labels[i];
   }
   return runs;
 }

@@ -39,6 +39,7 @@ struct ClosedLoopOptions {
   std::vector<core::policy::Perturbation> perturb;
   // Starts given whole (JSON lines with a "state" member; planner --universal-samples).
   std::vector<core::State> starts;
+  std::vector<std::string> start_labels;  // by start: how it differs from the nominal run (may be empty)
   // Seeded random perturbations: `random` runs, each change drawn from its range.
   std::vector<core::policy::PerturbRange> ranges;
   std::size_t random = 0;
@@ -50,7 +51,10 @@ struct ClosedLoopOptions {
   // most this, relative to max(1, |cost to go|).
   double cost_tolerance = 1e-6;
   std::size_t max_snaps_per_instant = 64;
-  bool record = false;  // keep the fluents at every decision instant (plots)
+  // Keep the fluents at every decision instant and every record_step
+  // seconds in between (plots).
+  bool record = false;
+  double record_step = 0.1;
 };
 
 enum class RunOutcome : std::uint8_t {
@@ -114,10 +118,19 @@ class ClosedLoop {
   double path_metric(const core::State& s) const;
   void sample(const core::State& s, ClosedLoopRun& run) const;
 
+  // Samples time passing into the run being driven (record only).
+  class Recorder : public core::TraceSink {
+   public:
+    ClosedLoopRun* run = nullptr;
+    void on_sample(double time, const core::State& state) override;
+    void on_happening(core::Subject subject, std::int32_t index, double time, const core::State& state) override;
+  };
+
   const core::Task& task_;
   const core::policy::PolicyLookup& lookup_;
   ClosedLoopOptions options_;
   core::Simulator sim_;
+  Recorder recorder_;
 };
 
 }  // namespace pddl::validator
