@@ -357,7 +357,10 @@ int run(const RunOptions& opt, std::ostream& out, std::ostream& err) {
   }
   nlohmann::json json = {{"domain", opt.domain}, {"problem", opt.problem}, {"rounds", nlohmann::json::array()},
                          {"facts", facts_lines}};
-  int code = plan(task, facts, opt, json, out, err);
+  // A universal plan (--universal) or a query of one (--policy) instead of a plan.
+  int code = opt.universal.wanted()
+                       ? universal::run_universal(task, facts, opt.search, opt.universal, opt.quiet, &json, out, err)
+                       : plan(task, facts, opt, json, out, err);
   if (!opt.json_out.empty()) {
     core::set_phase("writing the JSON");
     json["exit_code"] = code;

@@ -9,6 +9,8 @@ add_library(pddl_validator
   check_hints.cc
   plot_plan.cc
   step_limits.cc
+  policy_run.cc
+  policy_report.cc
 )
 target_include_directories(pddl_validator PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(pddl_validator PUBLIC pddl_core pddl_parser nlohmann_json::nlohmann_json)

@@ -20,6 +20,7 @@
 #include "validator/plan_reader.h"
 #include "validator/plot_plan.h"
 #include "validator/step_limits.h"
+#include "validator/policy_report.h"
 #include "validator/trace.h"
 
 namespace {
@@ -37,6 +38,7 @@ struct Args {
   bool strict = false;
   std::vector<std::string> external_path;
   bool no_external = false;
+  pddl::validator::PolicyArgs policy;  // --policy: run a universal plan in closed loop
 };
 
 bool ends_with(const std::string& s, const std::string& tail) {
@@ -117,18 +119,34 @@ int stop_code(const char* where) {
 
 bool stopped() { return pddl::core::stop_requested() != pddl::core::StopReason::NONE; }
 
+pddl::core::IntegratorKind integrator_kind(const std::string& name) {
+  using pddl::core::IntegratorKind;
+  static const std::map<std::string, IntegratorKind> kinds = {
+      {"auto", IntegratorKind::AUTO},   {"exact", IntegratorKind::EXACT},
+      {"dp", IntegratorKind::DORMAND_PRINCE}, {"rk4", IntegratorKind::RK4},
+      {"euler", IntegratorKind::EULER}};
+  return kinds.at(name);
+}
+
 pddl::validator::CheckOptions check_options(const Args& a) {
   using namespace pddl;
   validator::CheckOptions opt = a.check;
-  static const std::map<std::string, core::IntegratorKind> kinds = {
-      {"auto", core::IntegratorKind::AUTO},   {"exact", core::IntegratorKind::EXACT},
-      {"dp", core::IntegratorKind::DORMAND_PRINCE}, {"rk4", core::IntegratorKind::RK4},
-      {"euler", core::IntegratorKind::EULER}};
-  opt.integrator = kinds.at(a.integrator);
+  opt.integrator = integrator_kind(a.integrator);
   opt.ordering = a.ordering == "val" ? core::Ordering::VAL : core::Ordering::SEQUENTIAL;
   if (a.val_slack) opt.slack = core::tol::kValSlack;
   opt.record_trace = !a.trace_out.empty() || !a.plot_out.empty();
   return opt;
+}
+
+// A universal plan as a controller instead of a plan file.
+int run_policy(const Args& a, const pddl::core::Task& task, pddl::DiagnosticSink& sink) {
+  using namespace pddl;
+  sink.print(std::cerr);
+  core::SimOptions so;
+  so.scan_step = a.check.step;
+  so.slack = a.val_slack ? core::tol::kValSlack : a.check.slack;
+  so.integrator = integrator_kind(a.integrator);
+  return validator::run_policy(task, a.policy, so, a.json_out, a.plot_out, a.fluents, std::cout, std::cerr);
 }
 
 int run(Args& a) {
@@ -151,6 +169,11 @@ int run(Args& a) {
   if (!task) {
     sink.print(std::cerr);
     return EXIT_INPUT;
+  }
+  if (a.policy.wanted()) return run_policy(a, *task, sink);
+  if (a.plan.empty()) {
+    std::cerr << "validate: a PLAN file (or --policy TABLE) is needed\n";
+    return EXIT_USAGE;
   }
   core::set_phase("reading the plan");
   DiagnosticSink plan_sink(a.strict);
@@ -185,7 +208,7 @@ int main(int argc, char** argv) {
   CLI::App app{"Check a PDDL+ plan in continuous time (VAL's reading of plans)"};
   app.add_option("domain", a.domain, "PDDL+ domain file")->required();
   app.add_option("problem", a.problem, "PDDL+ problem file")->required();
-  app.add_option("plan", a.plan, "plan file (VAL, ENHSP, UPMurphi/DiNo, Nyx or sequential)")->required();
+  app.add_option("plan", a.plan, "plan file (VAL, ENHSP, UPMurphi/DiNo, Nyx or sequential); not with --policy");
   app.add_option("--step", a.check.step,
                  "longest stretch between checks of events, invariants, constraints (s)")
       ->check(cli::positive())->capture_default_str();
@@ -230,5 +253,20 @@ int main(int argc, char** argv) {
       ->check(cli::time_limit());
   app.add_option("--memory-limit", limits.memory_limit_mb, "MB of resident memory for the whole run")
       ->check(cli::memory_limit());
+
+  // Closed loop over a universal plan (planner --universal; docs/universal.md).
+  pddl::validator::PolicyArgs& p = a.policy;
+  app.add_option("--policy", p.table, "run the universal-plan TABLE as a controller instead of checking a plan");
+  app.add_option("--perturb", p.perturb, "with --policy: perturb the start, e.g. 'd+s=+3,charge=-40,v=5' (sign: change)");
+  app.add_option("--perturb-at", p.perturb_at,
+                 "with --policy: the decision instant of the perturbation, in s, or 'random' (default 0: the initial state)");
+  app.add_option("--random", p.random, "with --policy: N more runs, perturbed at random within --perturb-range");
+  app.add_option("--seed", p.seed, "with --random: the seed of the draws")->capture_default_str();
+  app.add_option("--perturb-range", p.ranges, "with --random: 'd+s=-3:3,v=-0.5:0.5:0.25,charge=-40:0' (LO:HI[:STEP])");
+  app.add_option("--starts", p.starts, "with --policy: more runs, from the states of FILE (planner --universal-samples)");
+  app.add_option("--cost-tolerance", p.cost_tolerance,
+                 "with --policy: the paid cost agrees with the table within this, relative")->capture_default_str();
+  app.add_option("--plot-runs", p.plot_runs, "with --policy --plot: how many runs to draw")->capture_default_str();
+  app.get_option("--policy")->excludes("plan");
   return pddl::parse_and_run(app, argc, argv, "validate", limits, [&] { return run(a); });
 }
