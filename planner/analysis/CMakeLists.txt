@@ -10,8 +10,9 @@ add_library(pddl_planner_analysis
   time_shift.cc
   safe_levels.cc
   dwell_landmark.cc
-  kinematic_chain.cc
+  kinematics/kinematic_chain.cc
   progress_facts.cc
+  kinematics/motion.cc
   task_facts.cc
 )
 target_include_directories(pddl_planner_analysis PUBLIC ${PROJECT_SOURCE_DIR})

@@ -15,7 +15,7 @@
 
 #include "core/task/task.h"
 #include "planner/analysis/dwell_landmark.h"
-#include "planner/analysis/kinematic_chain.h"
+#include "planner/analysis/kinematics/kinematic_chain.h"
 #include "planner/analysis/mutex_groups.h"
 #include "planner/analysis/task_bounds.h"
 

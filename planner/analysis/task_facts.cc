@@ -86,6 +86,7 @@ TaskFacts analyse_task(const core::Task& task, const AnalysisOptions& options) {
   }
   f.metric_nonnegative = metric_increments_nonnegative(task, f.bounds);
   f.metric_kind = metric_kind(task, f.accumulator);
+  if (f.metric_kind == MetricKind::TIME) f.motions = find_motions(task, f.bounds, f.groups);
   if (f.metric_kind == MetricKind::ACCUMULATOR) {
     f.progress = find_progress_facts(task, f.bounds, f.groups, f.accumulator);
   }
@@ -130,6 +131,13 @@ std::vector<std::string> explain(const core::Task& task, const TaskFacts& f) {
   out.push_back(std::string("metric increments: ") +
                 (f.metric_nonnegative ? "proven non-negative" : "not proven non-negative (checked on every transition)"));
   explain_progress(task, f, out);
+  for (const Motion& m : f.motions) {
+    std::ostringstream line;
+    line << "motion: " << task.numvar_names[m.x.index()] << "' = " << m.k << " " << task.numvar_names[m.v.index()]
+         << ", " << task.numvar_names[m.v.index()] << "' in [" << m.a_lo << ", " << m.a_hi << "], "
+         << m.targets.size() << " target band(s)";
+    out.push_back(line.str());
+  }
   return out;
 }
 

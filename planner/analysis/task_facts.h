@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "core/task/task.h"
+#include "planner/analysis/kinematics/motion.h"
 #include "planner/analysis/mutex_groups.h"
 #include "planner/analysis/progress_facts.h"
 #include "planner/analysis/safe_levels.h"
@@ -49,6 +50,7 @@ struct TaskFacts {
   MetricKind metric_kind = MetricKind::OTHER;
   core::NumVarId accumulator;              // ACCUMULATOR: the fluent
   std::optional<ProgressFacts> progress;   // ACCUMULATOR only
+  std::vector<Motion> motions;             // motion.h (used for total-time metrics)
 };
 
 TaskFacts analyse_task(const core::Task& task, const AnalysisOptions& options);

@@ -38,7 +38,7 @@
 
 #include "core/task/state.h"
 #include "core/task/task.h"
-#include "planner/analysis/kinematic_chain.h"
+#include "planner/analysis/kinematics/kinematic_chain.h"
 
 namespace pddl::planner {
 

@@ -88,6 +88,10 @@ TimeRelaxationHeuristic::TimeRelaxationHeuristic(const core::Task& task, const T
     mode_group_ = facts.progress->mode_group;
     progress_.emplace(task, facts, options.dt);
   }
+  if (!facts.motions.empty()) {
+    kinematic_.emplace(facts.motions, options.dt, options.horizon, required_atoms(task.goal));
+    if (!kinematic_->active()) kinematic_.reset();
+  }
   // One-shot operators apply once, at the first layer where they can, where
   // their numeric effects are constants c: then every real trajectory that
   // applies one later, z + c from then on, is the trajectory z shifted by c

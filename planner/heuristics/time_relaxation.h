@@ -51,6 +51,7 @@
 #include "planner/heuristics/heuristic.h"
 #include "planner/analysis/interval.h"
 #include "planner/analysis/task_facts.h"
+#include "planner/heuristics/kinematic_time.h"
 #include "planner/heuristics/progress_bound.h"
 
 namespace pddl::planner {
@@ -120,6 +121,8 @@ class TimeRelaxationHeuristic final : public Heuristic {
   IntervalScratch scratch_;
   // The progress bound (progress_bound.h); the estimate is the larger of the two.
   std::optional<ProgressBound> progress_;
+  // Total time: the kinematic time bound (kinematic_time.h), also the larger.
+  std::optional<KinematicTime> kinematic_;
 };
 
 }  // namespace pddl::planner

@@ -104,7 +104,8 @@ double TimeRelaxationHeuristic::layer(double t, double width) {
 
 double TimeRelaxationHeuristic::estimate(const core::State& s) {
   init(s);
-  const double progress = progress_ ? progress_->estimate(s) : 0.0;
+  double progress = progress_ ? progress_->estimate(s) : 0.0;
+  if (kinematic_) progress = std::max(progress, kinematic_->estimate(s));
   if (progress == kDeadEnd || !layers_) return progress;
   closure(s.time);
   if (possible(task_.goal)) return progress;

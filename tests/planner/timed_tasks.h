@@ -68,4 +68,32 @@ inline constexpr const char* kDoorProblem = R"(
   (:metric minimize (total-cost)))
 )";
 
+// A car that must stop within a band of position (Patty's linear car, small):
+// d' = v, v' = a, a changed in steps of 1 within [-1, 1]; from rest to 4 m
+// and at rest again takes 4 s at least [KinematicTime].
+inline constexpr const char* kCarDomain = R"(
+(define (domain car)
+  (:requirements :fluents :processes :events :negative-preconditions)
+  (:predicates (running) (stopped))
+  (:functions (d) (v) (a))
+  (:process displacement :parameters () :precondition (running) :effect (increase (d) (* #t (v))))
+  (:process moving :parameters () :precondition (running) :effect (increase (v) (* #t (a))))
+  (:action accelerate :parameters () :precondition (and (< (a) 1) (running)) :effect (increase (a) 1))
+  (:action decelerate :parameters () :precondition (and (> (a) -1) (running)) :effect (decrease (a) 1))
+  (:action stop-car :parameters ()
+    :precondition (and (> (v) -0.1) (< (v) 0.1) (= (a) 0) (running))
+    :effect (and (assign (v) 0) (stopped) (not (running))))
+  (:event idle :parameters () :precondition (and (running) (< (a) 0) (<= (v) 0.1))
+    :effect (and (assign (v) 0) (assign (a) 0)))
+  (:action start-car :parameters () :precondition (and (stopped) (not (running)))
+    :effect (and (running) (not (stopped)))))
+)";
+
+inline constexpr const char* kCarProblem = R"(
+(define (problem reach) (:domain car)
+  (:init (= (d) 0) (= (v) 0) (= (a) 0) (stopped))
+  (:goal (and (>= (d) 3.5) (<= (d) 4.5) (stopped)))
+  (:metric minimize (total-time)))
+)";
+
 }  // namespace pddl::planner::testing

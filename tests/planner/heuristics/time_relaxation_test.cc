@@ -79,5 +79,17 @@ TEST(TimeRelaxation, LayerJumpsKeepTheEstimate) {
   }
 }
 
+TEST(TimeRelaxation, KinematicTime) {
+  // The car must cover 4 m and stop with |a| <= 1: 4 s at least, which the
+  // bang-bang envelope proves from rest; the relaxation alone sees the
+  // band reachable at once (4 m needs 2 s at the relaxed top speed at most).
+  const core::Task task = ground_or_fail(kCarDomain, kCarProblem);
+  const TaskFacts facts = analyse_task(task, {10.0, true});
+  ASSERT_EQ(facts.motions.size(), 1u);
+  EXPECT_DOUBLE_EQ(facts.motions[0].a_lo, -1.0);
+  EXPECT_DOUBLE_EQ(facts.motions[0].a_hi, 1.0);
+  EXPECT_DOUBLE_EQ(h0(task, 10.0), 4.0);
+}
+
 }  // namespace
 }  // namespace pddl::planner::testing

@@ -193,7 +193,8 @@ INSTANTIATE_TEST_SUITE_P(Metrics, Optimality,
                                            Case{"kinematic", kCart4m.c_str(), kCartProblem, 14.0},
                                            Case{"ranged-durative", kHeaterDomain, kHeaterProblem, 12.0},
                                            Case{"goal-by-waiting", kValveDomain, kValveProblem, 12.0},
-                                           Case{"long-forced-wait", kDoorDomain, kDoorProblem, 12.0}),
+                                           Case{"long-forced-wait", kDoorDomain, kDoorProblem, 12.0},
+                                           Case{"reach-and-stop", kCarDomain, kCarProblem, 10.0}),
                          [](const auto& info) {
                            std::string n = info.param.name;
                            for (char& ch : n) if (ch == '-') ch = '_';
@@ -211,6 +212,8 @@ TEST(Optimality, KnownOptimaOfTheSmallTasks) {
   EXPECT_NEAR(Enumerator(ground_or_fail(kHeaterDomain, kHeaterProblem), 1, 12, 3).solve(), 4.0, 1e-9);
   EXPECT_NEAR(Enumerator(ground_or_fail(kValveDomain, kValveProblem), 1, 12, 3).solve(), 5.0, 1e-9);
   EXPECT_NEAR(Enumerator(ground_or_fail(kDoorDomain, kDoorProblem), 1, 12, 3).solve(), 1.0, 1e-9);
+  // The car: 2 s at +1 and 2 s at -1 cover 4 m; it stops at 4 s.
+  EXPECT_NEAR(Enumerator(ground_or_fail(kCarDomain, kCarProblem), 1, 10, 3).solve(), 4.0, 1e-9);
 }
 
 TEST(TimeRelaxation, IsInformativeOnTotalTime) {

@@ -1,4 +1,4 @@
-#include "planner/analysis/kinematic_chain.h"
+#include "planner/analysis/kinematics/kinematic_chain.h"
 
 #include <algorithm>
 #include <cmath>
