@@ -17,7 +17,7 @@ struct RunOptions {
   bool parse_only = false;
   bool strict = false;
   SearchOptions search;
-  std::string heuristic;  // empty = trr (optimal) or goal-count (satisficing)
+  std::string heuristic;  // "" or "auto" (every mode): progress where its bound applies, else trr (both admissible)
   bool satisficing = false;
   bool optimal = false;  // A* only, no greedy first plan
   bool no_dominance = false;

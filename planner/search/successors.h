@@ -13,7 +13,7 @@
 //    conditions or start effects read ?duration, the duration must be known
 //    at the start: then the whole ticks of the range are enumerated, at most
 //    kMaxDurationCandidates of them.) A ground durative action does not
-//    overlap itself unless --self-overlap allows it [NoSelfOverlap];
+//    overlap itself unless SearchOptions::self_overlap allows it (no command-line option) [NoSelfOverlap];
 //  - each END of a running open instance whose bounds allow ending now;
 //  - letting time pass [WaitJumps]: to the next tick; from a state where
 //    nothing else applies, on from there while the tick reached offers no
