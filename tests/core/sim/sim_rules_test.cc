@@ -399,6 +399,41 @@ TEST(Ordering, ValHappenings) {
   EXPECT_TRUE(sim.apply_happening(s, std::vector<Snap>{Snap::action(read)}).ok());
 }
 
+// temp reaches 2 exactly as the heater ends (5 s): `over all (< temp 2)`
+// holds on PDDL's open interval; the invariant is not monitored in the
+// last microsecond [OverAllEndGrace], so the plain simulator accepts it;
+// the planner's search also wants it at the end, by a margin on strict
+// comparisons only [OverAllAtEnd], so it refuses the strict one and accepts
+// `(<= temp 2)` met exactly.
+Outcome heat_to_the_bound(CmpOp op, bool at_end) {
+  TaskBuilder b;
+  AtomId done = b.atom("done");
+  NumVarId temp = b.fluent("temp", 0.0);
+  DurativeAction d = heater(done, temp, 2.0);
+  d.over_all = cmp(var(temp), op, num(2.0));
+  DurativeId heat = b.durative(d);
+  SimOptions o;
+  o.over_all_at_end = at_end;
+  Simulator sim(b.task, o);
+  State s = sim.initial_state();
+  EXPECT_TRUE(sim.start(s).ok());
+  const Snap snaps[] = {Snap::start(heat, 5.0)};
+  EXPECT_TRUE(sim.apply_happening(s, snaps).ok());
+  return sim.advance(s, 10.0);
+}
+
+TEST(Durative, OverAllEndGrace) {
+  EXPECT_TRUE(heat_to_the_bound(CmpOp::LT, false).ok());
+  EXPECT_TRUE(heat_to_the_bound(CmpOp::LE, false).ok());
+}
+
+TEST(Durative, OverAllAtEnd) {
+  const Outcome strict = heat_to_the_bound(CmpOp::LT, true);
+  EXPECT_EQ(strict.violation, Violation::INVARIANT);
+  EXPECT_EQ(strict.subject, Subject::DURATIVE_OVER_ALL);
+  EXPECT_TRUE(heat_to_the_bound(CmpOp::LE, true).ok());
+}
+
 TEST(Durative, OverAllMonitored) {
   TaskBuilder b;
   AtomId done = b.atom("done");
