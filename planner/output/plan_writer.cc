@@ -14,15 +14,34 @@ std::vector<WrittenStep> schedule_for_val(const core::Task& task, const std::vec
   const double scale = std::pow(10.0, time_decimals(epsilon));
   auto printed = [scale](double t) { return std::round(t * scale) / scale; };
   std::vector<double> at(plan.size());
+  // What the search did after a fixed-duration action's end (at the end's
+  // instant or later) is written after the end: VAL reads an end and a step
+  // at one time as one happening. An action written an epsilon late ends an
+  // epsilon late, so in a chain (each start needing the end before it) the
+  // lag adds up.
+  struct Lagged {
+    double search_end, written_end;
+  };
+  std::vector<Lagged> ends;
   double instant = -1.0;
   int k = 0;
   for (std::size_t i = 0; i < plan.size(); ++i) {
-    if (plan[i].time != instant) {
+    const bool new_instant = plan[i].time != instant;
+    if (new_instant) {
       instant = plan[i].time;
       k = plan[i].after_events ? 1 : 0;
     }
-    at[i] = printed(instant + k * epsilon);
+    double t = instant + k * epsilon;
+    for (const Lagged& e : ends)
+      if (e.search_end <= instant + 1e-9 && e.written_end + epsilon > t) t = e.written_end + epsilon;
+    // Never before an earlier step; after it unless both are one happening.
+    if (i > 0) t = std::max(t, at[i - 1] + (one_happening && !new_instant ? 0.0 : epsilon));
+    at[i] = printed(std::max(t, instant + k * epsilon));
     if (!one_happening) ++k;  // an END takes its place in the order too: steps after it follow it
+    const core::Snap& sn = plan[i].snap;
+    if (sn.kind == core::Snap::Kind::START && !sn.open) {
+      ends.push_back({instant + sn.duration, at[i] + sn.duration});
+    }
   }
   std::vector<WrittenStep> out;
   for (std::size_t i = 0; i < plan.size(); ++i) {

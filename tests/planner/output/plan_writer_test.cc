@@ -6,6 +6,7 @@
 
 #include "core/load/load.h"
 #include "planner/output/plan_writer.h"
+#include "tests/planner/planner_test_util.h"
 
 namespace pddl::planner {
 namespace {
@@ -75,6 +76,50 @@ TEST(PlanWriter, TheOptimalRoverPlanIsFittedToTheValReading) {
   ASSERT_TRUE(fitted.valid()) << core::describe(task, fitted.outcome);
   EXPECT_DOUBLE_EQ(steps.back().time, 35.002);
   EXPECT_NEAR(fitted.metric, 1345.7, 0.5);
+}
+
+// Pumps in a chain: each runs 1 s and readies the next. The search starts
+// each at the tick its predecessor ends; VAL reads an end and a start at one
+// time as one happening, so each start is written an epsilon after the
+// written end, and the lag adds up along the chain.
+const char* kChainDomain = R"(
+(define (domain chain)
+  (:requirements :typing :fluents :durative-actions)
+  (:types pump)
+  (:predicates (ready ?p - pump) (next ?p ?q - pump))
+  (:functions (level))
+  (:durative-action run :parameters (?p ?q - pump) :duration (= ?duration 1)
+    :condition (and (at start (ready ?p)) (at start (next ?p ?q)))
+    :effect (and (at start (not (ready ?p))) (at end (ready ?q)) (increase (level) (* #t 3)))))
+)";
+const char* kChainProblem = R"(
+(define (problem fill) (:domain chain)
+  (:objects p1 p2 p3 p4 - pump)
+  (:init (= (level) 0) (ready p1) (next p1 p2) (next p2 p3) (next p3 p4))
+  (:goal (>= (level) 9)))
+)";
+
+TEST(PlanWriter, StepsAfterADurativeEndFollowItsWrittenEnd) {
+  core::Task task = testing::ground_or_fail(kChainDomain, kChainProblem);
+  auto run = [&](const std::string& name) {
+    for (std::size_t d = 0; d < task.durative_actions.size(); ++d) {
+      core::Snap s = core::Snap::start(core::DurativeId(static_cast<int>(d)), 1.0);
+      if (core::snap_name(task, s) == name) return s;
+    }
+    throw std::runtime_error("no durative action " + name);
+  };
+  std::vector<PlanStep> plan = {
+      {0.0, run("run p1 p2"), false}, {1.0, run("run p2 p3"), false}, {2.0, run("run p3 p4"), false}};
+  std::vector<WrittenStep> steps = schedule_for_val(task, plan, 0.001);
+  std::ostringstream out;
+  write_plan(out, steps, time_decimals(0.001));
+  EXPECT_EQ(out.str(),
+            "0.000: (run p1 p2) [1.000]\n"
+            "1.001: (run p2 p3) [1.000]\n"
+            "2.002: (run p3 p4) [1.000]\n");
+  core::SimOptions so;
+  so.ordering = core::Ordering::VAL;
+  EXPECT_TRUE(fit_to_val(task, steps, so, 0.001, 0).valid());
 }
 
 }  // namespace
