@@ -214,7 +214,11 @@ bool check_plan(const core::Task& task, const RunOptions& opt, const SearchOptio
   jr["validation"] = {{"valid", valid}, {"metric", check.metric}, {"message", why}};
   if (!opt.quiet) {
     err << "[check] continuous-time replay (VAL reading, exact/adaptive integration): "
-        << (valid ? "plan valid" : "plan INVALID: " + why) << ", metric " << check.metric << '\n';
+        << (valid ? "plan valid" : "plan INVALID: " + why);
+    // No metric: the search minimised total time, which the end time is.
+    if (task.metric) err << ", metric " << check.metric;
+    else err << ", total time " << check.end_time;
+    err << '\n';
   }
   return valid;
 }
