@@ -13,6 +13,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// The greedy first-plan search gets at most this many times A*'s head start.
+constexpr double kGreedyShare = 10.0;
+
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 void announce(const SearchOptions& o, const std::string& line) {
@@ -49,7 +52,11 @@ SearchResult anytime_search(const core::Task& task, core::Simulator& sim, const 
   while ((step = astar.advance()) == SearchEngine::Step::CONTINUE) {
     if (tried_greedy || since(start) < switch_at) continue;
     tried_greedy = true;
-    const double left = std::isfinite(limit) ? (limit - since(start)) / 2 : options.greedy_after * 10;
+    // At most half of what is left, and at most ten times the wait before
+    // it: where greedy search wanders (the lander: no plan in 26 s, where
+    // A* proves the optimum in 1.5 s), A* must get the time back.
+    const double half = std::isfinite(limit) ? (limit - since(start)) / 2 : kGreedyShare * switch_at;
+    const double left = std::min(half, kGreedyShare * std::max(switch_at, 1.0));
     announce(options, "[anytime] A* has no plan yet after " + std::to_string(since(start)) +
                           " s: greedy best-first search for a first plan");
     incumbent = first_plan(task, sim, facts, heuristic, options, left);
