@@ -30,6 +30,7 @@ std::string usage_error(const pddl::planner::RunOptions& o) {
            " is " + readable(o.search.horizon / o.search.dt) + " ticks, more than " +
            readable(kMaxTicks) + "; give a larger --delta or a shorter --horizon";
   }
+  if (o.search.bound >= 0 && o.satisficing) return "--bound needs an optimal search; it cannot go with --satisficing";
   if (o.epsilon >= o.search.dt) {
     return "--epsilon " + readable(o.epsilon) + " must be smaller than --delta " +
            readable(o.search.dt) + " (same-instant steps are spaced by epsilon within a tick)";
@@ -60,6 +61,10 @@ int main(int argc, char** argv) {
   app.add_flag("--satisficing", opt.satisficing, "greedy best-first search only: fast, not optimal");
   app.add_flag("--optimal", opt.optimal, "A* only, no greedy first plan (default: anytime, A* with a greedy first plan "
                                          "when A* takes more than a second)");
+  app.add_option("--bound", opt.search.bound,
+                 "bounded-suboptimal search: a plan of cost at most (1 + W) times the optimum, with the proven gap; "
+                 "with --optimal it stops there, else it goes on to improve the plan and the bound")
+      ->check(cli::non_negative());
   app.add_option("--precision", opt.search.precision,
                  "merge states whose fluents agree on this grid (approximate; 0 = exact)")->check(cli::non_negative());
   app.add_flag("--no-dominance", opt.no_dominance, "compare every fluent exactly in duplicate detection");

@@ -23,15 +23,25 @@ namespace pddl::planner {
 
 namespace {
 
+// C / L - 1 of a plan of cost C with a proven lower bound L: its cost is at
+// most that fraction above the optimum.
+double proven_gap(const SearchResult& r) {
+  if (r.cost <= r.lower_bound + 1e-9) return 0.0;
+  return r.lower_bound > 0.0 ? r.cost / r.lower_bound - 1.0 : std::numeric_limits<double>::infinity();
+}
+
 void print_statistics(std::ostream& err, const SearchResult& r, double dt) {
   const SearchStatistics& s = r.stats;
   err << "[search] dt " << dt << " s: " << to_string(r.status) << (r.optimal ? " (optimal)" : "");
   if (r.status == SearchStatus::SOLVED && !r.optimal && !std::isnan(r.lower_bound)) {
     err << " (not proven optimal: cost " << r.cost << ", the optimum is at least " << r.lower_bound << ")";
   }
-  err
-      << "; expanded " << s.expanded << ", generated " << s.generated << ", stored "
+  err << "; expanded " << s.expanded << ", generated " << s.generated << ", stored "
       << s.stored_states << ", dominated " << s.dominated << ", dead ends " << s.dead_ends << "\n";
+  if (r.status == SearchStatus::SOLVED && !std::isnan(r.lower_bound)) {
+    err << "[search] cost " << r.cost << ", lower bound " << r.lower_bound << ", gap " << 100.0 * proven_gap(r) << "%"
+        << (r.optimal ? " (optimal)" : "") << "\n";
+  }
   err << "[search] " << s.search_seconds << " s, peak memory " << s.peak_rss_kb / 1024 << " MB, "
       << "registry " << s.registry_bytes / 1024 << " KB";
   if (s.stored_states > 0) err << " (" << s.registry_bytes / s.stored_states << " bytes a stored state)";
@@ -61,7 +71,11 @@ nlohmann::json statistics_json(const SearchResult& r) {
     j["cost"] = r.cost;
     j["metric"] = r.metric;
     j["end_time"] = r.end_time;
-    if (!std::isnan(r.lower_bound)) j["lower_bound"] = r.lower_bound;
+    if (!std::isnan(r.lower_bound)) {
+      j["lower_bound"] = r.lower_bound;
+      if (std::isfinite(proven_gap(r))) j["gap"] = proven_gap(r);
+    }
+    if (s.plans_found > 0) j["plans_found"] = s.plans_found;
     if (!std::isnan(s.first_plan_cost)) j["first_plan_cost"] = s.first_plan_cost;
     if (!std::isnan(s.first_plan_seconds)) j["first_plan_seconds"] = s.first_plan_seconds;
   }
@@ -163,7 +177,10 @@ std::optional<SearchResult> search_round(const core::Task& task, const TaskFacts
   if (stopped()) return SearchResult{};  // the caller reports the stop
   if (!opt.quiet) {
     err << "[search] minimising " << minimised(task) << "\n";
-    const char* mode = opt.satisficing ? "greedy best-first" : opt.optimal ? "A*" : "anytime (A*, greedy first plan if A* takes long)";
+    const char* mode = opt.satisficing ? "greedy best-first"
+                       : so.bound >= 0 ? (opt.optimal ? "weighted A* to the bound" : "anytime weighted A* with a proven bound")
+                       : opt.optimal   ? "A*"
+                                       : "anytime (A*, greedy first plan if A* takes long)";
     err << "[search] " << mode << " with " << h->name() << ", dt "
         << so.dt << " s, horizon " << so.horizon << " s; metric increments "
         << (facts.metric_nonnegative ? "proven non-negative" : "not proven non-negative, checked on every transition")

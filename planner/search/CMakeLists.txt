@@ -6,6 +6,7 @@ add_library(pddl_planner_search
   search_space.cc
   search_engine.cc
   best_first.cc
+  best_first_bound.cc
   anytime.cc
   search.cc
 )

@@ -39,6 +39,11 @@ void BestFirstSearch::consider(std::int32_t parent, const Label& label, const co
   }
   NodeInfo info{g, h, s.time, parent, label, false, false, !s.fired_now.empty(), ends_now};
   const StateId id = space_.add(s, info);
+  if (bounded()) {
+    open_.push({g + (1.0 + options_.bound) * h, h, seq_++, id.value()});
+    by_f_.push({g + h, id.value()});
+    return;
+  }
   open_.push({greedy() ? h : g + h, greedy() ? g : h, seq_++, id.value()});
 }
 
@@ -71,6 +76,7 @@ void BestFirstSearch::expand(StateId id, const core::State& s) {
 }
 
 SearchEngine::Step BestFirstSearch::step() {
+  if (bounded()) return step_bounded();
   while (!open_.empty()) {
     const OpenEntry top = open_.top();
     if (!greedy() && !negative_ && top.primary >= upper_bound_ - 1e-9) return Step::DONE;  // the known plan is optimal
@@ -104,7 +110,9 @@ SearchEngine::Step BestFirstSearch::step() {
 }
 
 void BestFirstSearch::finish(bool stopped) {
-  if (best_goal_.valid() && (!stopped || negative_)) {
+  if (bounded()) {
+    finish_bounded();
+  } else if (best_goal_.valid() && (!stopped || negative_)) {
     const double metric = task_.metric ? sim_.metric_value(best_goal_state_) : best_goal_state_.time;
     space_.extract(best_goal_, best_goal_state_, metric, result_);
     result_.status = SearchStatus::SOLVED;

@@ -6,6 +6,17 @@
 // when they are all non-negative. When one is negative the search notes it,
 // keeps going past the first goal as a branch and bound over the whole
 // space within the horizon, and returns the best plan it saw.
+//
+// Bounded (SearchOptions::bound = w >= 0, best_first_bound.cc): the open
+// list is ordered by g + (1 + w) h (weighted A*), and a second heap holds
+// every open record by g + h. Records are never reopened in place: a
+// cheaper path to a stored state is a new record (search_space.h), so some
+// record on an optimal path is always open with its optimal g, and the
+// least g + h open (L) is at most the optimum C*. Once a plan of cost C is
+// known, expansions alternate between the two heaps (the first finds
+// cheaper plans, the second raises L), states with g + h >= C are cut, and
+// the search stops when C <= (1 + w) L (OPTIMAL) or C <= L (ANYTIME, or
+// the limits first): C / L - 1 is the proven gap.
 #pragma once
 
 #include <queue>
@@ -23,7 +34,7 @@ class BestFirstSearch final : public SearchEngine {
   // above it are not kept, and the search is over once the least f open
   // reaches it: then nothing cheaper exists.
   void set_upper_bound(double cost) { upper_bound_ = cost; }
-  double open_bound() const override { return open_.empty() ? stats_.last_f : open_.top().primary; }
+  double open_bound() const override;
   bool found() const { return best_goal_.valid(); }
 
  private:
@@ -52,10 +63,29 @@ class BestFirstSearch final : public SearchEngine {
   // Is record `id` reached by a happening VAL would see as the plan's last?
   bool goal_at_a_happening(StateId id) const;
   bool greedy() const { return options_.mode == SearchMode::SATISFICING; }
+  bool bounded() const { return !greedy() && options_.bound >= 0.0 && !negative_; }
+  // Bounded: the next record to expand (from either heap, see above), or
+  // -1 when both are empty; a goal ends the search once the bound holds.
+  Step step_bounded();
+  void finish_bounded();
+  std::int32_t pop_bounded();
+  // Bounded: a goal popped (a cheaper plan?), and whether the bound holds.
+  void bounded_goal(StateId id, const core::State& s);
+  bool bound_holds();
+  // Bounded: the least g + h of the records still open (stale entries
+  // dropped first); +inf when none.
+  double least_open_f();
+  void announce_bound(const char* why);
   bool is_goal(StateId id, const core::State& s) const;
   void expand(StateId id, const core::State& s);
 
   std::priority_queue<OpenEntry, std::vector<OpenEntry>, OpenCompare> open_;
+  // Bounded: (g + h, id) of every record pushed, least first (lazy deletion).
+  using FEntry = std::pair<double, std::int32_t>;
+  std::priority_queue<FEntry, std::vector<FEntry>, std::greater<>> by_f_;
+  bool take_by_f_ = false;  // bounded: alternate heaps once a plan is known
+  double lower_ = 0.0;      // bounded: the last proven lower bound
+  double announced_at_ = -1.0;
   std::uint64_t seq_ = 0;
   double metric0_ = 0.0;
   double parent_g_ = 0.0;

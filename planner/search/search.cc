@@ -19,7 +19,9 @@ const char* to_string(SearchStatus s) {
 
 SearchResult search(const core::Task& task, core::Simulator& sim, const TaskFacts& facts, Heuristic& heuristic,
                     const SearchOptions& options) {
-  if (options.mode == SearchMode::ANYTIME) return anytime_search(task, sim, facts, heuristic, options);
+  // --bound: one bounded search, which is anytime by itself (best_first.h).
+  const bool bounded = options.bound >= 0.0 && options.mode != SearchMode::SATISFICING;
+  if (options.mode == SearchMode::ANYTIME && !bounded) return anytime_search(task, sim, facts, heuristic, options);
   BestFirstSearch engine(task, sim, facts, heuristic, options);
   return engine.run();
 }

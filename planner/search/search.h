@@ -37,6 +37,12 @@ struct SearchOptions {
   // ANYTIME: seconds of A* before greedy search looks for a first plan
   // (at most a tenth of the time limit).
   double greedy_after = 1.0;
+  // --bound W (W >= 0; negative = off): bounded-suboptimal search
+  // (best_first.h). Weighted A* (f = g + (1 + W) h) that also keeps the
+  // least g + h still open, a proven lower bound L on the optimum. OPTIMAL
+  // stops at the first plan of cost C <= (1 + W) L; ANYTIME goes on
+  // improving C and L, and ends when C = L (optimal) or at the limits.
+  double bound = -1.0;
   // A goal that processes reach while the plan waits after its last step is
   // a plan (ENHSP's @PlanEND reading); the written plan then declares its
   // end in a comment (`; t: @PlanEND`) that `validate` reads. false
@@ -87,6 +93,7 @@ struct SearchStatistics {
   double last_f = 0.0;
   double first_plan_cost = std::numeric_limits<double>::quiet_NaN();  // ANYTIME: the first plan's cost
   double first_plan_seconds = std::numeric_limits<double>::quiet_NaN();  // and when it was found
+  std::int64_t plans_found = 0;  // --bound: plans that improved on the last
   std::vector<std::pair<std::int64_t, std::string>> prune_reasons;
   // Time-shift dominance (time_shift.h): on, or why it is off.
   double omission_probability = 0.0;  // hash compaction's collision bound

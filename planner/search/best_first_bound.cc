@@ -1,0 +1,126 @@
+// Bounded-suboptimal best-first search (SearchOptions::bound): weighted A*
+// with a proven lower bound read off a second heap of g + h; the argument
+// is in best_first.h.
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "planner/search/best_first.h"
+
+namespace pddl::planner {
+
+namespace {
+
+// C / L - 1: the plan costs at most this much more than the optimum.
+double gap(double cost, double lower) {
+  if (cost <= lower + 1e-9) return 0.0;
+  return lower > 0.0 ? cost / lower - 1.0 : std::numeric_limits<double>::infinity();
+}
+
+}  // namespace
+
+double BestFirstSearch::open_bound() const {
+  if (bounded()) return lower_;
+  return open_.empty() ? stats_.last_f : open_.top().primary;
+}
+
+double BestFirstSearch::least_open_f() {
+  while (!by_f_.empty()) {
+    const NodeInfo& node = space_.node(StateId(by_f_.top().second));
+    if (!node.closed && !node.dead) return by_f_.top().first;
+    by_f_.pop();  // expanded from the other heap, or superseded
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+std::int32_t BestFirstSearch::pop_bounded() {
+  // Before the first plan, weighted A* alone; then one from each in turn.
+  take_by_f_ = found() && !take_by_f_;
+  if (take_by_f_) {
+    if (!std::isfinite(least_open_f())) return -1;
+    const std::int32_t id = by_f_.top().second;
+    by_f_.pop();
+    return id;
+  }
+  while (!open_.empty()) {
+    const std::int32_t id = open_.top().id;
+    open_.pop();
+    const NodeInfo& node = space_.node(StateId(id));
+    if (node.closed || node.dead) {  // expanded from the other heap, or superseded
+      ++stats_.reopened_stale;
+      space_.release(StateId(id));
+      continue;
+    }
+    // Queued before the plan that now makes it useless: left to the other
+    // heap, where its g + h >= C keeps L at C.
+    if (node.g + node.h >= upper_bound_ - 1e-9) continue;
+    return id;
+  }
+  return -1;  // every record is in both heaps: nothing is open
+}
+
+void BestFirstSearch::announce_bound(const char* why) {
+  if (!options_.progress) return;
+  std::ostringstream line;
+  line.precision(8);
+  line << "[bound] " << why << ": cost " << best_g_ << ", lower bound " << lower_ << ", gap "
+       << 100.0 * gap(best_g_, lower_) << "% (w " << options_.bound << ") at t=" << elapsed() << " s";
+  options_.progress(line.str());
+  announced_at_ = elapsed();
+}
+
+void BestFirstSearch::bounded_goal(StateId id, const core::State& s) {
+  const double g = space_.node(id).g;
+  if (g >= best_g_) return;
+  best_g_ = g;
+  best_goal_ = id;
+  best_goal_state_ = s;
+  upper_bound_ = g;  // states that cannot beat it are cut from now on
+  if (++stats_.plans_found == 1) {
+    stats_.first_plan_cost = g;
+    stats_.first_plan_seconds = elapsed();
+  }
+  lower_ = std::max(lower_, std::min(best_g_, least_open_f()));
+  announce_bound(("plan " + std::to_string(stats_.plans_found)).c_str());
+}
+
+bool BestFirstSearch::bound_holds() {
+  const double before = lower_;
+  lower_ = std::max(lower_, std::min(best_g_, least_open_f()));
+  stats_.last_f = lower_;
+  if (!found()) return false;
+  if (best_g_ <= lower_ + 1e-9) return true;  // C = L: optimal
+  // Each rise of L is an improvement of the proof; at most one line a second.
+  if (lower_ > before && elapsed() - announced_at_ >= 1.0) announce_bound("bound");
+  return options_.mode == SearchMode::OPTIMAL && best_g_ <= (1.0 + options_.bound) * lower_ + 1e-9;
+}
+
+SearchEngine::Step BestFirstSearch::step_bounded() {
+  const std::int32_t raw = pop_bounded();
+  if (raw < 0) return Step::DONE;  // nothing open: the best plan found (if any) is optimal
+  const StateId id(raw);
+  NodeInfo& node = space_.node(id);
+  node.closed = true;
+  space_.state(id, current_);
+  space_.release(id);
+  if (is_goal(id, current_)) {
+    bounded_goal(id, current_);  // with non-negative increments a goal's successors cost no less
+  } else {
+    expand(id, current_);
+  }
+  return bound_holds() ? Step::DONE : Step::CONTINUE;
+}
+
+void BestFirstSearch::finish_bounded() {
+  if (!best_goal_.valid()) return;
+  lower_ = std::max(lower_, std::min(best_g_, least_open_f()));
+  const double metric = task_.metric ? sim_.metric_value(best_goal_state_) : best_goal_state_.time;
+  space_.extract(best_goal_, best_goal_state_, metric, result_);
+  result_.status = SearchStatus::SOLVED;
+  const bool sound = heuristic_.admissible() && options_.precision == 0.0;
+  result_.optimal = sound && best_g_ <= lower_ + 1e-9;
+  if (sound) result_.lower_bound = std::min(lower_, best_g_);
+  announce_bound(result_.optimal ? "optimal" : "best plan");
+}
+
+}  // namespace pddl::planner
