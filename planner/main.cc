@@ -31,6 +31,9 @@ std::string usage_error(const pddl::planner::RunOptions& o) {
            readable(kMaxTicks) + "; give a larger --delta or a shorter --horizon";
   }
   if (o.search.bound >= 0 && o.satisficing) return "--bound needs an optimal search; it cannot go with --satisficing";
+  if (o.search.threads > 1 && (o.satisficing || o.search.bound >= 0)) {
+    return "--threads runs A* (HDA*); it cannot go with --satisficing or --bound";
+  }
   if (o.epsilon >= o.search.dt) {
     return "--epsilon " + readable(o.epsilon) + " must be smaller than --delta " +
            readable(o.search.dt) + " (same-instant steps are spaced by epsilon within a tick)";
@@ -65,6 +68,9 @@ int main(int argc, char** argv) {
                  "bounded-suboptimal search: a plan of cost at most (1 + W) times the optimum, with the proven gap; "
                  "with --optimal it stops there, else it goes on to improve the plan and the bound")
       ->check(cli::non_negative());
+  app.add_option("--threads", opt.search.threads,
+                 "hash-distributed A* (HDA*) on N threads: the same optimal cost, the work shared by state hash")
+      ->check(cli::count_in(1, 256));
   app.add_option("--precision", opt.search.precision,
                  "merge states whose fluents agree on this grid (approximate; 0 = exact)")->check(cli::non_negative());
   app.add_flag("--no-dominance", opt.no_dominance, "compare every fluent exactly in duplicate detection");

@@ -42,6 +42,7 @@ void print_statistics(std::ostream& err, const SearchResult& r, double dt) {
     err << "[search] cost " << r.cost << ", lower bound " << r.lower_bound << ", gap " << 100.0 * proven_gap(r) << "%"
         << (r.optimal ? " (optimal)" : "") << "\n";
   }
+  if (s.threads > 1) err << "[search] HDA* on " << s.threads << " threads (the counts above are their sums)\n";
   err << "[search] " << s.search_seconds << " s, peak memory " << s.peak_rss_kb / 1024 << " MB, "
       << "registry " << s.registry_bytes / 1024 << " KB";
   if (s.stored_states > 0) err << " (" << s.registry_bytes / s.stored_states << " bytes a stored state)";
@@ -76,6 +77,7 @@ nlohmann::json statistics_json(const SearchResult& r) {
       if (std::isfinite(proven_gap(r))) j["gap"] = proven_gap(r);
     }
     if (s.plans_found > 0) j["plans_found"] = s.plans_found;
+    j["threads"] = s.threads;
     if (!std::isnan(s.first_plan_cost)) j["first_plan_cost"] = s.first_plan_cost;
     if (!std::isnan(s.first_plan_seconds)) j["first_plan_seconds"] = s.first_plan_seconds;
   }
@@ -159,6 +161,15 @@ int report_failure(std::ostream& err, const SearchResult& r, const SearchOptions
   }
 }
 
+// The search that search() runs for these options, as a person reads it.
+std::string search_name(const RunOptions& opt, const SearchOptions& so, const TaskFacts& facts) {
+  if (opt.satisficing) return "greedy best-first";
+  if (so.bound >= 0) return opt.optimal ? "weighted A* to the bound" : "anytime weighted A* with a proven bound";
+  if (so.threads > 1 && facts.metric_nonnegative) return "HDA* (hash-distributed A*) on " + std::to_string(so.threads) + " threads";
+  if (so.threads > 1) return "A* on one thread (HDA* needs metric increments proven non-negative)";
+  return opt.optimal ? "A*" : "anytime (A*, greedy first plan if A* takes long)";
+}
+
 // One search at step so.dt; nullopt for an unknown heuristic name.
 std::optional<SearchResult> search_round(const core::Task& task, const TaskFacts& facts, const RunOptions& opt,
                                          const SearchOptions& so, const std::string& hname, nlohmann::json& jr,
@@ -182,17 +193,15 @@ std::optional<SearchResult> search_round(const core::Task& task, const TaskFacts
   if (stopped()) return SearchResult{};  // the caller reports the stop
   if (!opt.quiet) {
     err << "[search] minimising " << minimised(task) << "\n";
-    const char* mode = opt.satisficing ? "greedy best-first"
-                       : so.bound >= 0 ? (opt.optimal ? "weighted A* to the bound" : "anytime weighted A* with a proven bound")
-                       : opt.optimal   ? "A*"
-                                       : "anytime (A*, greedy first plan if A* takes long)";
-    err << "[search] " << mode << " with " << h->name() << ", dt "
+    err << "[search] " << search_name(opt, so, facts) << " with " << h->name() << ", dt "
         << so.dt << " s, horizon " << so.horizon << " s; metric increments "
         << (facts.metric_nonnegative ? "proven non-negative" : "not proven non-negative, checked on every transition")
         << "\n";
   }
   core::set_phase("search");
-  SearchResult r = search(task, sim, facts, *h, so);
+  SearchOptions threaded = so;  // HDA*: a heuristic for each further thread
+  threaded.make_heuristic = [&] { return make_heuristic(hname, task, facts, ho); };
+  SearchResult r = search(task, sim, facts, *h, threaded);
   if (!opt.quiet) print_statistics(err, r, so.dt);
   // The search's own memory check (it counts the registry's next doubling)
   // is the run's memory limit too.

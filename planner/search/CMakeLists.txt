@@ -8,7 +8,10 @@ add_library(pddl_planner_search
   best_first.cc
   best_first_bound.cc
   anytime.cc
+  hda_worker.cc
+  hda.cc
   search.cc
 )
 target_include_directories(pddl_planner_search PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${XXHASH_INCLUDE_DIR})
-target_link_libraries(pddl_planner_search PUBLIC pddl_planner_heuristics pddl_planner_analysis pddl_core_sim)
+find_package(Threads REQUIRED)
+target_link_libraries(pddl_planner_search PUBLIC pddl_planner_heuristics pddl_planner_analysis pddl_core_sim Threads::Threads)

@@ -47,31 +47,12 @@ void BestFirstSearch::consider(std::int32_t parent, const Label& label, const co
   open_.push({greedy() ? h : g + h, greedy() ? g : h, seq_++, id.value()});
 }
 
-// The root, a snap, or time passing that ends a durative action exactly
-// now: VAL checks the goal at the plan's last happening, so a goal reached
-// by waiting alone counts only with --wait-for-goal.
-bool BestFirstSearch::goal_at_a_happening(StateId id) const {
-  const NodeInfo& node = space_.node(id);
-  if (options_.wait_for_goal || node.parent < 0 || node.label.kind == Label::Kind::SNAP) return true;
-  return node.ends_now;
-}
-
-// A goal state: the goal holds where the reading allows it, and no open
-// instance still runs (its end is a decision the plan must take).
-bool BestFirstSearch::is_goal(StateId id, const core::State& s) const {
-  for (const core::RunningAction& r : s.running)
-    if (r.open) return false;
-  return sim_.goal_holds(s) && goal_at_a_happening(id);
-}
-
 void BestFirstSearch::expand(StateId id, const core::State& s) {
   ++stats_.expanded;
   parent_g_ = space_.node(id).g;
   successors_.generate(s, prunes_, [&](const Label& label, const core::State& succ) {
     // Did this step end a durative action exactly now (a happening VAL sees)?
-    bool ends_now = false;
-    for (const core::RunningAction& r : s.running) ends_now = ends_now || std::fabs(r.end() - succ.time) <= 1e-9;
-    consider(id.value(), label, succ, ends_now);
+    consider(id.value(), label, succ, ends_now(s, succ));
   });
 }
 

@@ -60,8 +60,6 @@ class BestFirstSearch final : public SearchEngine {
 
   // A successor (or the root, parent < 0): dominance, heuristic, open list.
   void consider(std::int32_t parent, const Label& label, const core::State& s, bool ends_now);
-  // Is record `id` reached by a happening VAL would see as the plan's last?
-  bool goal_at_a_happening(StateId id) const;
   bool greedy() const { return options_.mode == SearchMode::SATISFICING; }
   bool bounded() const { return !greedy() && options_.bound >= 0.0 && !negative_; }
   // Bounded: the next record to expand (from either heap, see above), or
@@ -76,7 +74,6 @@ class BestFirstSearch final : public SearchEngine {
   // dropped first); +inf when none.
   double least_open_f();
   void announce_bound(const char* why);
-  bool is_goal(StateId id, const core::State& s) const;
   void expand(StateId id, const core::State& s);
 
   std::priority_queue<OpenEntry, std::vector<OpenEntry>, OpenCompare> open_;

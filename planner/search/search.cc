@@ -2,6 +2,7 @@
 
 #include "planner/search/anytime.h"
 #include "planner/search/best_first.h"
+#include "planner/search/hda.h"
 
 namespace pddl::planner {
 
@@ -21,6 +22,12 @@ SearchResult search(const core::Task& task, core::Simulator& sim, const TaskFact
                     const SearchOptions& options) {
   // --bound: one bounded search, which is anytime by itself (best_first.h).
   const bool bounded = options.bound >= 0.0 && options.mode != SearchMode::SATISFICING;
+  // --threads: HDA*, which needs a heuristic for each thread and
+  // non-negative increments (hda.h); else serial.
+  if (options.threads > 1 && options.mode != SearchMode::SATISFICING && !bounded && options.make_heuristic &&
+      facts.metric_nonnegative) {
+    return hda_search(task, sim, facts, heuristic, options);
+  }
   if (options.mode == SearchMode::ANYTIME && !bounded) return anytime_search(task, sim, facts, heuristic, options);
   BestFirstSearch engine(task, sim, facts, heuristic, options);
   return engine.run();

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -43,6 +44,12 @@ struct SearchOptions {
   // stops at the first plan of cost C <= (1 + W) L; ANYTIME goes on
   // improving C and L, and ends when C = L (optimal) or at the limits.
   double bound = -1.0;
+  // --threads N: hash-distributed A* on N threads (hda.h) for OPTIMAL and
+  // ANYTIME (which then has no greedy first plan). Each thread but the
+  // first gets its own heuristic from make_heuristic; without it, or when
+  // the metric is not proven non-decreasing, the search is serial.
+  int threads = 1;
+  std::function<std::unique_ptr<Heuristic>()> make_heuristic;
   // A goal that processes reach while the plan waits after its last step is
   // a plan (ENHSP's @PlanEND reading); the written plan then declares its
   // end in a comment (`; t: @PlanEND`) that `validate` reads. false
@@ -94,6 +101,7 @@ struct SearchStatistics {
   double first_plan_cost = std::numeric_limits<double>::quiet_NaN();  // ANYTIME: the first plan's cost
   double first_plan_seconds = std::numeric_limits<double>::quiet_NaN();  // and when it was found
   std::int64_t plans_found = 0;  // --bound: plans that improved on the last
+  int threads = 1;               // HDA*: the counts above are summed over them
   std::vector<std::pair<std::int64_t, std::string>> prune_reasons;
   // Time-shift dominance (time_shift.h): on, or why it is off.
   double omission_probability = 0.0;  // hash compaction's collision bound

@@ -2,6 +2,7 @@
 
 #include <sys/resource.h>
 
+#include <cmath>
 #include <cstdio>
 #include <optional>
 #include <sstream>
@@ -74,6 +75,29 @@ void SearchEngine::report_progress(bool force) {
        << ", generated " << stats_.generated << ", stored " << space_.size() << ", open " << open_size()
        << ", f=" << stats_.last_f;
   options_.progress(line.str());
+}
+
+// The root, a snap, or time passing that ends a durative action exactly
+// now: VAL checks the goal at the plan's last happening, so a goal reached
+// by waiting alone counts only with --wait-for-goal.
+bool SearchEngine::goal_at_a_happening(StateId id) const {
+  const NodeInfo& node = space_.node(id);
+  if (options_.wait_for_goal || node.parent < 0 || node.label.kind == Label::Kind::SNAP) return true;
+  return node.ends_now;
+}
+
+// A goal state: the goal holds where the reading allows it, and no open
+// instance still runs (its end is a decision the plan must take).
+bool SearchEngine::is_goal(StateId id, const core::State& s) const {
+  for (const core::RunningAction& r : s.running)
+    if (r.open) return false;
+  return sim_.goal_holds(s) && goal_at_a_happening(id);
+}
+
+bool SearchEngine::ends_now(const core::State& s, const core::State& succ) {
+  for (const core::RunningAction& r : s.running)
+    if (std::fabs(r.end() - succ.time) <= 1e-9) return true;
+  return false;
 }
 
 SearchResult SearchEngine::run() {

@@ -54,6 +54,12 @@ class SearchEngine {
   // The quantity searched: the metric (negated when maximised), or total
   // time when the problem states none.
   double path_metric(const core::State& s) const;
+  // Is record `id` reached by a happening VAL would see as the plan's last?
+  bool goal_at_a_happening(StateId id) const;
+  bool is_goal(StateId id, const core::State& s) const;
+  // Did the step from s to succ end a durative action exactly now (a
+  // happening VAL sees)?
+  static bool ends_now(const core::State& s, const core::State& succ);
   // Checked between steps: true (and result_.status set) when out of time
   // or memory.
   bool out_of_budget();

@@ -72,18 +72,30 @@ std::size_t SearchSpace::memory_bytes() const {
 }
 
 void SearchSpace::extract(StateId goal, const core::State& goal_state, double metric, SearchResult& result) const {
-  std::vector<std::int32_t> path;
-  for (std::int32_t n = goal.value(); n >= 0; n = nodes_[static_cast<std::size_t>(n)].parent) path.push_back(n);
+  std::vector<NodeInfo> path;
+  for (std::int32_t n = goal.value(); n >= 0; n = nodes_[static_cast<std::size_t>(n)].parent) {
+    path.push_back(nodes_[static_cast<std::size_t>(n)]);
+  }
   std::reverse(path.begin(), path.end());
+  plan_from_path(path, goal_state, metric, result);
+}
+
+std::uint64_t SearchSpace::key_hash(const core::State& s) {
+  registry_.pack(s);
+  return registry_.packed_hash();
+}
+
+void plan_from_path(const std::vector<NodeInfo>& path, const core::State& goal_state, double metric,
+                    SearchResult& result) {
   for (std::size_t i = 1; i < path.size(); ++i) {
-    const NodeInfo& node = nodes_[static_cast<std::size_t>(path[i])];
+    const NodeInfo& node = path[i];
     if (node.label.kind != Label::Kind::SNAP) continue;
-    const NodeInfo& pnode = nodes_[static_cast<std::size_t>(path[i - 1])];
+    const NodeInfo& pnode = path[i - 1];
     const bool first_at_instant = pnode.label.kind != Label::Kind::SNAP;
     result.plan.push_back({node.label.at, node.label.snap, first_at_instant && pnode.fired_now});
   }
   result.end_time = goal_state.time;
-  result.cost = nodes_[goal.index()].g;
+  result.cost = path.back().g;
   result.metric = metric;
 }
 

@@ -59,6 +59,11 @@ class SearchSpace {
   // The plan from the root to `goal`, whose state is `goal_state`.
   void extract(StateId goal, const core::State& goal_state, double metric, SearchResult& result) const;
 
+  // The hash of s's key (what duplicate detection compares): equal for
+  // states that may be duplicates, the same in every SearchSpace of a task
+  // (HDA* shares the states out by it, hda.h). Overwrites the packed state.
+  std::uint64_t key_hash(const core::State& s);
+
   std::size_t size() const { return registry_.size(); }
   std::size_t memory_bytes() const;
   std::size_t pending_growth_bytes() const { return registry_.pending_growth_bytes(); }
@@ -76,5 +81,10 @@ class SearchSpace {
   // expanded (the registry keeps only signatures).
   std::unordered_map<std::int32_t, std::pair<std::vector<std::uint64_t>, std::uint32_t>> full_;
 };
+
+// The plan along `path` (root first, goal last; the records' bookkeeping),
+// whose goal state is `goal_state`.
+void plan_from_path(const std::vector<NodeInfo>& path, const core::State& goal_state, double metric,
+                    SearchResult& result);
 
 }  // namespace pddl::planner

@@ -69,6 +69,8 @@ class StateRegistry {
   // The packed scratch state, whole, and a state from such words.
   std::vector<std::uint64_t> full_words() const { return scratch_; }
   std::uint32_t full_key_words() const { return scratch_key_words_; }
+  // The hash of the packed scratch key (XXH3 of its words).
+  std::uint64_t packed_hash() const { return scratch_hash_; }
   void unpack_words(const std::vector<std::uint64_t>& w, std::uint32_t key_words, core::State& out) const;
   bool compact() const { return compact_; }
   // Upper bound on the probability that hash compaction merged two

@@ -1,0 +1,90 @@
+// Hash-distributed A* (--threads, hda.h) against serial A* and exhaustive
+// enumeration on the small tasks: the same optimal cost on 2 and 3
+// threads, the work really spread over the threads, and a plan read back
+// across them that replays to that cost.
+#include <gtest/gtest.h>
+
+#include "tests/planner/planner_test_util.h"
+#include "tests/planner/small_tasks.h"
+
+namespace pddl::planner::testing {
+namespace {
+
+SearchResult hda(const core::Task& task, const std::string& heuristic, double horizon, int threads) {
+  core::Simulator sim(task);
+  const TaskFacts facts = analyse_task(task, {horizon, true});
+  const HeuristicOptions ho{1.0, horizon, true};
+  auto h = make_heuristic(heuristic, task, facts, ho);
+  SearchOptions so;
+  so.horizon = horizon;
+  so.threads = threads;
+  so.make_heuristic = [&] { return make_heuristic(heuristic, task, facts, ho); };
+  return search(task, sim, facts, *h, so);
+}
+
+// The plan's steps replayed by the simulator the search used: its metric
+// increase must be the reported cost.
+double replayed_cost(const core::Task& task, const SearchResult& r) {
+  core::Simulator sim(task);
+  core::State s = sim.initial_state();
+  EXPECT_TRUE(sim.start(s).ok());
+  const double before = path_metric(task, sim, s);
+  for (const PlanStep& step : r.plan) {
+    EXPECT_TRUE(sim.advance(s, step.time).ok());
+    const core::Snap snaps[] = {step.snap};
+    EXPECT_TRUE(sim.apply_happening(s, snaps).ok());
+  }
+  EXPECT_TRUE(sim.advance(s, r.end_time).ok());
+  return path_metric(task, sim, s) - before;
+}
+
+class Hda : public ::testing::TestWithParam<Case> {};
+
+TEST_P(Hda, FindsTheSerialOptimumOnSeveralThreads) {
+  const Case& c = GetParam();
+  core::Task task = ground_or_fail(c.domain, c.problem);
+  const double optimum = Enumerator(task, 1.0, c.horizon, 3).solve();
+  const bool nonnegative = analyse_task(task, {c.horizon, true}).metric_nonnegative;
+  for (const char* h : {"blind", "progress"}) {
+    const SearchResult serial = astar(task, h, 1.0, c.horizon);
+    ASSERT_EQ(serial.status, SearchStatus::SOLVED);
+    for (int threads : {2, 3}) {
+      const SearchResult r = hda(task, h, c.horizon, threads);
+      const std::string what = std::string(c.name) + " with " + h + " on " + std::to_string(threads);
+      ASSERT_EQ(r.status, SearchStatus::SOLVED) << what;
+      EXPECT_TRUE(r.optimal) << what;
+      EXPECT_NEAR(r.cost, optimum, 1e-6) << what;
+      EXPECT_NEAR(r.cost, serial.cost, 1e-6) << what;
+      // Serial only where the metric is not proven non-decreasing.
+      EXPECT_EQ(r.stats.threads, nonnegative ? threads : 1) << what;
+      EXPECT_GT(r.stats.expanded, 0) << what;
+      EXPECT_GE(r.stats.generated, r.stats.expanded) << what;
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(SmallTasks, Hda, small_tasks(), case_name);
+
+TEST(Hda, ThePlanReadAcrossThreadsReplaysToItsCost) {
+  core::Task task = ground_or_fail(kGearsDomain, kGearsProblem);
+  const SearchResult r = hda(task, "blind", 12.0, 2);
+  ASSERT_EQ(r.status, SearchStatus::SOLVED);
+  ASSERT_EQ(r.stats.threads, 2);
+  EXPECT_FALSE(r.plan.empty());
+  EXPECT_NEAR(replayed_cost(task, r), r.cost, 1e-6);
+}
+
+TEST(Hda, NoPlanWithinTheHorizonIsUnsolvable) {
+  core::Task task = ground_or_fail(kTankDomain, kTankProblem);
+  EXPECT_EQ(hda(task, "blind", 4.0, 2).status, SearchStatus::UNSOLVABLE);
+}
+
+TEST(Hda, IsRepeatableInCost) {
+  // Thread timing changes which states are expanded, never the cost.
+  core::Task task = ground_or_fail(kDriveDomain, kDriveProblem);
+  const double first = hda(task, "blind", 12.0, 2).cost;
+  for (int i = 0; i < 20; ++i) EXPECT_NEAR(hda(task, "blind", 12.0, 2).cost, first, 1e-9);
+}
+
+}  // namespace
+}  // namespace pddl::planner::testing
