@@ -78,6 +78,7 @@ nlohmann::json statistics_json(const SearchResult& r) {
     }
     if (s.plans_found > 0) j["plans_found"] = s.plans_found;
     j["threads"] = s.threads;
+    if (s.threads > 1) j["expanded_by_thread"] = s.expanded_by_thread;
     if (!std::isnan(s.first_plan_cost)) j["first_plan_cost"] = s.first_plan_cost;
     if (!std::isnan(s.first_plan_seconds)) j["first_plan_seconds"] = s.first_plan_seconds;
   }

@@ -24,6 +24,7 @@ SearchStatistics summed(const std::vector<SearchResult>& results) {
   for (std::size_t t = 0; t < results.size(); ++t) {
     const SearchStatistics& s = results[t].stats;
     for (const auto& [count, why] : s.prune_reasons) reasons[why] += count;
+    total.expanded_by_thread.push_back(s.expanded);
     if (t == 0) continue;
     total.expanded += s.expanded;
     total.generated += s.generated;
@@ -65,28 +66,28 @@ SearchResult hda_search(const core::Task& task, core::Simulator& sim, const Task
   const auto start = std::chrono::steady_clock::now();
   const int n = options.threads;
   HdaShared shared(n);
-  // Set up on this thread, one after the other; then searched on n.
   std::vector<SearchOptions> opts(static_cast<std::size_t>(n), options);
-  std::vector<std::unique_ptr<core::Simulator>> sims;
-  std::vector<std::unique_ptr<Heuristic>> heuristics;
-  std::vector<std::unique_ptr<HdaWorker>> workers;
-  for (int t = 0; t < n; ++t) {
-    core::Simulator* s = &sim;
-    Heuristic* h = &heuristic;
-    if (t > 0) {
-      opts[static_cast<std::size_t>(t)].progress = nullptr;  // the first thread reports
-      s = sims.emplace_back(std::make_unique<core::Simulator>(task, sim.options())).get();
-      h = heuristics.emplace_back(options.make_heuristic()).get();
-    }
-    workers.push_back(std::make_unique<HdaWorker>(shared, t, task, *s, facts, *h, opts[static_cast<std::size_t>(t)]));
-  }
+  std::vector<std::unique_ptr<core::Simulator>> sims(static_cast<std::size_t>(n));
+  std::vector<std::unique_ptr<Heuristic>> heuristics(static_cast<std::size_t>(n));
+  std::vector<std::unique_ptr<HdaWorker>> workers(static_cast<std::size_t>(n));
   std::vector<SearchResult> results(static_cast<std::size_t>(n));
   std::vector<std::exception_ptr> errors(static_cast<std::size_t>(n));
+  // Each thread sets up its own simulator and heuristic (the first has
+  // them already), so that the first can search while the others do.
   auto work = [&](int t) {
+    const auto i = static_cast<std::size_t>(t);
     try {
-      results[static_cast<std::size_t>(t)] = workers[static_cast<std::size_t>(t)]->run();
+      core::Simulator* s = &sim;
+      Heuristic* h = &heuristic;
+      if (t > 0) {
+        opts[i].progress = nullptr;  // the first thread reports
+        s = (sims[i] = std::make_unique<core::Simulator>(task, sim.options())).get();
+        h = (heuristics[i] = options.make_heuristic()).get();
+      }
+      workers[i] = std::make_unique<HdaWorker>(shared, t, task, *s, facts, *h, opts[i]);
+      results[i] = workers[i]->run();
     } catch (...) {
-      errors[static_cast<std::size_t>(t)] = std::current_exception();
+      errors[i] = std::current_exception();
       shared.abort.store(true);
     }
   };

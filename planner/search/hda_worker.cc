@@ -1,5 +1,6 @@
 #include "planner/search/hda_worker.h"
 
+#include <chrono>
 #include <thread>
 #include <utility>
 
@@ -23,43 +24,43 @@ void HdaWorker::initialize() {
   }
   metric0_ = path_metric(s0);
   if (me_ != 0) return;
-  route(HdaMessage{s0, 0.0, -1, -1, Label{}, false});
+  route(s0, Parent{});
   flush();
 }
 
-void HdaWorker::route(HdaMessage&& m) {
-  const int owner = owner_of(space_.key_hash(m.state), threads_);
+void HdaWorker::route(const core::State& s, const Parent& from) {
+  const int owner = owner_of(space_.key_hash(s), threads_);
   if (owner == me_) {
-    consider(m);
+    consider(s, from, true);  // packed by key_hash() just now
   } else {
-    outbox_[static_cast<std::size_t>(owner)].push_back(std::move(m));
+    outbox_[static_cast<std::size_t>(owner)].push_back(HdaMessage{s, from});
   }
 }
 
 // As BestFirstSearch::consider, at the owner: dominance, heuristic, cut by
 // the incumbent, open list.
-void HdaWorker::consider(const HdaMessage& m) {
+void HdaWorker::consider(const core::State& s, const Parent& from, bool packed) {
   ++stats_.generated;
-  if (space_.dominated(m.state, m.g)) {
+  if (packed ? space_.dominated_packed(from.g) : space_.dominated(s, from.g)) {
     ++stats_.dominated;
     return;
   }
   ++stats_.evaluated;
-  const double h = heuristic_.estimate(m.state);
-  if (h == kDeadEnd || m.g + h >= shared_.incumbent.load(std::memory_order_relaxed) - 1e-9) {
+  const double h = heuristic_.estimate(s);
+  if (h == kDeadEnd || from.g + h >= shared_.incumbent.load(std::memory_order_relaxed) - 1e-9) {
     ++stats_.dead_ends;
     return;
   }
-  NodeInfo info{m.g, h, m.state.time, m.parent, m.label, false, false, !m.state.fired_now.empty(), m.ends_now};
-  const StateId id = space_.add(m.state, info);
-  parent_thread_.push_back(static_cast<std::int16_t>(m.parent_thread));
-  open_.push({m.g + h, h, seq_++, id.value()});
+  NodeInfo info{from.g, h, s.time, from.parent, from.label, false, false, !s.fired_now.empty(), from.ends_now};
+  const StateId id = space_.add(s, info);
+  parent_thread_.push_back(static_cast<std::int16_t>(from.parent_thread));
+  open_.push({from.g + h, h, seq_++, id.value()});
 }
 
 void HdaWorker::expand(StateId id, const core::State& s) {
   ++stats_.expanded;
   successors_.generate(s, prunes_, [&](const Label& label, const core::State& succ) {
-    route(HdaMessage{succ, path_metric(succ) - metric0_, id.value(), me_, label, ends_now(s, succ)});
+    route(succ, Parent{path_metric(succ) - metric0_, id.value(), me_, label, ends_now(s, succ)});
   });
 }
 
@@ -82,6 +83,7 @@ void HdaWorker::flush() {
     HdaInbox& in = shared_.inbox[t];
     std::lock_guard<std::mutex> hold(in.lock);
     for (HdaMessage& m : out) in.messages.push_back(std::move(m));
+    in.has_mail.store(true, std::memory_order_release);
     out.clear();
   }
 }
@@ -89,15 +91,17 @@ void HdaWorker::flush() {
 void HdaWorker::take_inbox() {
   {
     HdaInbox& in = shared_.inbox[static_cast<std::size_t>(me_)];
+    if (!in.has_mail.load(std::memory_order_acquire)) return;  // no lock while nothing came
     std::lock_guard<std::mutex> hold(in.lock);
-    if (in.messages.empty()) return;
     batch_.swap(in.messages);
+    in.has_mail.store(false, std::memory_order_relaxed);
   }
   if (idle_) {  // busy again before the messages stop counting
     shared_.work.fetch_add(1);
     idle_ = false;
+    idle_spins_ = 0;
   }
-  for (const HdaMessage& m : batch_) consider(m);
+  for (const HdaMessage& m : batch_) consider(m.state, m.from, false);
   shared_.work.fetch_sub(static_cast<std::int64_t>(batch_.size()));
   batch_.clear();
 }
@@ -110,7 +114,13 @@ bool HdaWorker::idle_or_done() {
     shared_.work.fetch_sub(1);
   }
   if (shared_.work.load() == 0) return true;
-  std::this_thread::yield();
+  // Spin a little (a message usually comes soon), then sleep, so that an
+  // idle thread does not take a core from busy ones.
+  if (++idle_spins_ < 64) {
+    std::this_thread::yield();
+  } else {
+    std::this_thread::sleep_for(std::chrono::microseconds(50));
+  }
   return false;
 }
 

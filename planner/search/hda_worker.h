@@ -24,10 +24,9 @@
 
 namespace pddl::planner {
 
-// A successor on its way to its owner; the parent is a record of the
-// thread that generated it.
-struct HdaMessage {
-  core::State state;
+// How a successor was reached: its path cost and its parent, a record of
+// the thread that generated it.
+struct Parent {
   double g = 0.0;
   std::int32_t parent = -1;
   std::int32_t parent_thread = -1;
@@ -35,9 +34,16 @@ struct HdaMessage {
   bool ends_now = false;
 };
 
+// A successor on its way to its owner.
+struct HdaMessage {
+  core::State state;
+  Parent from;
+};
+
 struct HdaInbox {
   std::mutex lock;
   std::vector<HdaMessage> messages;
+  std::atomic<bool> has_mail{false};  // messages is not empty (set and cleared under the lock)
 };
 
 // What the threads share: inboxes, the termination count, the incumbent.
@@ -87,8 +93,9 @@ class HdaWorker final : public SearchEngine {
   std::size_t open_size() const override { return open_.size(); }
 
   // To its owner: this thread (consider() now) or another (the outbox).
-  void route(HdaMessage&& m);
-  void consider(const HdaMessage& m);
+  void route(const core::State& s, const Parent& from);
+  // `packed`: s is the state SearchSpace packed last (key_hash()).
+  void consider(const core::State& s, const Parent& from, bool packed);
   void expand(StateId id, const core::State& s);
   void offer_goal(StateId id, const core::State& s);
   // Sends what the outboxes hold; takes in what the inbox holds.
@@ -101,6 +108,7 @@ class HdaWorker final : public SearchEngine {
   const int threads_;
   double metric0_ = 0.0;
   bool idle_ = false;
+  int idle_spins_ = 0;
   std::priority_queue<OpenEntry, std::vector<OpenEntry>, OpenCompare> open_;
   std::uint64_t seq_ = 0;
   std::vector<std::int16_t> parent_thread_;  // by record (at most 256 threads)

@@ -102,6 +102,7 @@ struct SearchStatistics {
   double first_plan_seconds = std::numeric_limits<double>::quiet_NaN();  // and when it was found
   std::int64_t plans_found = 0;  // --bound: plans that improved on the last
   int threads = 1;               // HDA*: the counts above are summed over them
+  std::vector<std::int64_t> expanded_by_thread;  // HDA*: how the work was shared
   std::vector<std::pair<std::int64_t, std::string>> prune_reasons;
   // Time-shift dominance (time_shift.h): on, or why it is off.
   double omission_probability = 0.0;  // hash compaction's collision bound

@@ -30,6 +30,12 @@ bool SearchSpace::dominates(StateId stored, double g, double time, const Value& 
 
 bool SearchSpace::dominated(const core::State& s, double g) {
   registry_.pack(s);
+  packed_ = &s;
+  return dominated_packed(g);
+}
+
+bool SearchSpace::dominated_packed(double g) {
+  const core::State& s = *packed_;
   for (StateId r = registry_.find_packed(); r.valid(); r = registry_.next_same_key(r)) {
     if (!nodes_[r.index()].dead && dominates(r, g, s.time, [&](std::size_t x) { return s.values[x]; })) return true;
   }
@@ -82,6 +88,7 @@ void SearchSpace::extract(StateId goal, const core::State& goal_state, double me
 
 std::uint64_t SearchSpace::key_hash(const core::State& s) {
   registry_.pack(s);
+  packed_ = &s;
   return registry_.packed_hash();
 }
 

@@ -45,6 +45,8 @@ class SearchSpace {
   // Packs s; true when a stored live state with the same key is at least as
   // good as (s, g). The next add() stores this packed state.
   bool dominated(const core::State& s, double g);
+  // The same for the state key_hash() packed last.
+  bool dominated_packed(double g);
   // Stores the state packed by the last dominated() call and marks the
   // stored states it dominates dead.
   StateId add(const core::State& s, const NodeInfo& info);
@@ -76,6 +78,7 @@ class SearchSpace {
 
   const TaskFacts& facts_;
   StateRegistry registry_;
+  const core::State* packed_ = nullptr;  // the state packed last (dominated_packed())
   std::vector<NodeInfo> nodes_;
   // With hash compaction: the whole packed state of every node not yet
   // expanded (the registry keeps only signatures).
