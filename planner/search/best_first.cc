@@ -40,7 +40,7 @@ void BestFirstSearch::consider(std::int32_t parent, const Label& label, const co
   NodeInfo info{g, h, s.time, parent, label, false, false, !s.fired_now.empty(), ends_now};
   const StateId id = space_.add(s, info);
   if (bounded()) {
-    open_.push({g + (1.0 + options_.bound) * h, h, seq_++, id.value()});
+    open_.push({g + search_weight() * h, h, seq_++, id.value()});
     by_f_.push({g + h, id.value()});
     return;
   }

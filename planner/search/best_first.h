@@ -8,8 +8,11 @@
 // space within the horizon, and returns the best plan it saw.
 //
 // Bounded (SearchOptions::bound = w >= 0, best_first_bound.cc): the open
-// list is ordered by g + (1 + w) h (weighted A*), and a second heap holds
-// every open record by g + h. Records are never reopened in place: a
+// list is ordered by g + W h (weighted A*), and a second heap holds every
+// open record by g + h. As in optimistic search (Thayer and Ruml, 2008),
+// W = 1 + max(2 w, 0.1) looks for plans more greedily than the bound asks,
+// since the bound is proven on the second heap, not by W: on the 10 m
+// rover, W = 1.01 found no plan in 100 s where W = 1.1 found one in 7 s. Records are never reopened in place: a
 // cheaper path to a stored state is a new record (search_space.h), so some
 // record on an optimal path is always open with its optimal g, and the
 // least g + h open (L) is at most the optimum C*. Once a plan of cost C is
@@ -19,6 +22,7 @@
 // the limits first): C / L - 1 is the proven gap.
 #pragma once
 
+#include <algorithm>
 #include <queue>
 #include <vector>
 
@@ -62,6 +66,7 @@ class BestFirstSearch final : public SearchEngine {
   void consider(std::int32_t parent, const Label& label, const core::State& s, bool ends_now);
   bool greedy() const { return options_.mode == SearchMode::SATISFICING; }
   bool bounded() const { return !greedy() && options_.bound >= 0.0 && !negative_; }
+  double search_weight() const { return 1.0 + std::max(2.0 * options_.bound, 0.1); }
   // Bounded: the next record to expand (from either heap, see above), or
   // -1 when both are empty; a goal ends the search once the bound holds.
   Step step_bounded();

@@ -90,8 +90,9 @@ bool BestFirstSearch::bound_holds() {
   stats_.last_f = lower_;
   if (!found()) return false;
   if (best_g_ <= lower_ + 1e-9) return true;  // C = L: optimal
-  // Each rise of L is an improvement of the proof; at most one line a second.
-  if (lower_ > before && elapsed() - announced_at_ >= 1.0) announce_bound("bound");
+  // Each rise of L is an improvement of the proof; a line at most every
+  // progress interval.
+  if (lower_ > before && elapsed() - announced_at_ >= options_.progress_interval) announce_bound("bound");
   return options_.mode == SearchMode::OPTIMAL && best_g_ <= (1.0 + options_.bound) * lower_ + 1e-9;
 }
 

@@ -39,8 +39,8 @@ struct SearchOptions {
   // (at most a tenth of the time limit).
   double greedy_after = 1.0;
   // --bound W (W >= 0; negative = off): bounded-suboptimal search
-  // (best_first.h). Weighted A* (f = g + (1 + W) h) that also keeps the
-  // least g + h still open, a proven lower bound L on the optimum. OPTIMAL
+  // (best_first.h). Weighted A* (a weight above 1 + W, see there) that also
+  // keeps the least g + h still open, a proven lower bound L on the optimum. OPTIMAL
   // stops at the first plan of cost C <= (1 + W) L; ANYTIME goes on
   // improving C and L, and ends when C = L (optimal) or at the limits.
   double bound = -1.0;
