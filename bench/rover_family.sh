@@ -17,7 +17,8 @@
 #               (default 3); the table shows the median of the runs
 #   OUT=DIR     where plans, JSON statistics and logs go (default a temp dir)
 #   ONLY=REGEX  run only the problems whose file name matches REGEX
-#   PLANNER_FLAGS="..."  extra planner options (e.g. --heuristic trr)
+#   PLANNER_FLAGS="..."  extra planner options (e.g. --heuristic trr, --bound 0.05,
+#               --threads 2: the gap_% and threads columns show their effect)
 #   MEMORY_MB=N  the planner's --memory-limit (default 16000)
 #
 # The scaling data also goes to OUT/scaling.csv, and bench/scaling_svg.sh
@@ -55,8 +56,8 @@ run_one() {
   rc=$?
 }
 
-printf '%-26s %-10s %4s %10s %10s %9s %9s %10s %8s %-8s %-7s\n' problem status runs expanded generated \
-  search_s peak_MB cost duration validity known
+printf '%-26s %-10s %4s %10s %10s %9s %9s %10s %8s %-8s %-7s %7s %7s\n' problem status runs expanded generated \
+  search_s peak_MB cost duration validity known gap_% threads
 echo "problem,journey_m,status,search_s,peak_mb,expanded" >"$out/scaling.csv"
 scaling=()
 declare -A seen=()
@@ -102,8 +103,12 @@ for p in "$root"/problems/rover-problem.pddl "$root"/problems/rover-*.pddl; do
         'BEGIN { d = c - e; if (d < 0) d = -d; exit !(d <= 1e-6 * e) }' || known=DIFFERS
     fi
   fi
-  printf '%-26s %-10s %4s %10s %10s %9s %9s %10s %8s %-8s %-7s\n' "$name" "$(status_name $first_rc)" "$n" \
-    "$exp" "$gen" "$s_med" "$m_med" "$cost" "$dur" "$val" "$known"
+  # The proven gap (--bound, or a search stopped with a plan); 0 when optimal.
+  gap=$(json_stat "$j" .gap)
+  [ "$(json_stat "$j" .optimal)" = true ] && gap=0
+  [ "$gap" != - ] && gap=$(awk -v g="$gap" 'BEGIN { printf "%.2f", 100 * g }')
+  printf '%-26s %-10s %4s %10s %10s %9s %9s %10s %8s %-8s %-7s %7s %7s\n' "$name" "$(status_name $first_rc)" "$n" \
+    "$exp" "$gen" "$s_med" "$m_med" "$cost" "$dur" "$val" "$known" "$gap" "$(json_stat "$j" .threads)"
   if [ "$name" = rover-problem ]; then
     # Blind uniform-cost search on the same model: its cost must equal A*'s.
     PLANNER_FLAGS="${PLANNER_FLAGS:-} --heuristic blind" run_one "$p" "$name.blind"
@@ -119,7 +124,7 @@ for p in "$root"/problems/rover-problem.pddl "$root"/problems/rover-*.pddl; do
     printf '%-26s %-10s %4s %10s %10s %9s %9s\n' "  UPMurphi (paper)" solved 1 "939,477*" - 2257 500
   fi
   case $name in rover-problem|rover-[0-9]*m)
-    scaling+=("$(journey "$p") $name $(status_name $first_rc) $s_med $m_med $exp")
+    scaling+=("$(journey "$p") $name $(status_name $first_rc) $s_med $m_med $exp $gap")
     echo "$name,$(journey "$p"),$(status_name $first_rc),$s_med,$m_med,$exp" >>"$out/scaling.csv" ;;
   esac
 done
@@ -129,9 +134,9 @@ echo "  time limit ${limit} s per run (status time-limit = not finished within i
 
 echo
 echo "Scaling with journey length"
-printf '%-10s %-16s %-10s %9s %9s %10s\n' journey_m problem status search_s peak_MB expanded
-printf '%s\n' "${scaling[@]}" | sort -g | while read -r len name st s m e; do
-  printf '%-10s %-16s %-10s %9s %9s %10s\n' "$len" "$name" "$st" "$s" "$m" "$e"
+printf '%-10s %-16s %-10s %9s %9s %10s %7s\n' journey_m problem status search_s peak_MB expanded gap_%
+printf '%s\n' "${scaling[@]}" | sort -g | while read -r len name st s m e g; do
+  printf '%-10s %-16s %-10s %9s %9s %10s %7s\n' "$len" "$name" "$st" "$s" "$m" "$e" "$g"
 done
 "$root/bench/scaling_svg.sh" "$out/scaling.csv" >"$out/scaling.svg" && echo "plot: $out/scaling.svg"
 

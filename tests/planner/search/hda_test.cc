@@ -4,13 +4,16 @@
 // across them that replays to that cost.
 #include <gtest/gtest.h>
 
+#include <atomic>
+
 #include "tests/planner/planner_test_util.h"
 #include "tests/planner/small_tasks.h"
 
 namespace pddl::planner::testing {
 namespace {
 
-SearchResult hda(const core::Task& task, const std::string& heuristic, double horizon, int threads) {
+SearchResult hda(const core::Task& task, const std::string& heuristic, double horizon, int threads,
+               bool compact = false, std::function<std::optional<SearchStatus>()> stop = nullptr) {
   core::Simulator sim(task);
   const TaskFacts facts = analyse_task(task, {horizon, true});
   const HeuristicOptions ho{1.0, horizon, true};
@@ -18,6 +21,8 @@ SearchResult hda(const core::Task& task, const std::string& heuristic, double ho
   SearchOptions so;
   so.horizon = horizon;
   so.threads = threads;
+  so.hash_compaction = compact;
+  so.stop = std::move(stop);
   so.make_heuristic = [&] { return make_heuristic(heuristic, task, facts, ho); };
   return search(task, sim, facts, *h, so);
 }
@@ -72,6 +77,28 @@ TEST(Hda, ThePlanReadAcrossThreadsReplaysToItsCost) {
   ASSERT_EQ(r.stats.threads, 2);
   EXPECT_FALSE(r.plan.empty());
   EXPECT_NEAR(replayed_cost(task, r), r.cost, 1e-6);
+}
+
+TEST_P(Hda, HashCompactionFindsTheSameOptimum) {
+  const Case& c = GetParam();
+  core::Task task = ground_or_fail(c.domain, c.problem);
+  const SearchResult serial = astar(task, "progress", 1.0, c.horizon);
+  const SearchResult r = hda(task, "progress", c.horizon, 2, true);
+  ASSERT_EQ(r.status, SearchStatus::SOLVED) << c.name;
+  EXPECT_NEAR(r.cost, serial.cost, 1e-6) << c.name;
+}
+
+TEST(Hda, AStopOnOneThreadEndsThemAll) {
+  // The run's limits (SearchOptions::stop) are read by every thread; the
+  // first to see one stops the others, and no plan is claimed.
+  core::Task task = ground_or_fail(kGearsDomain, kGearsProblem);
+  std::atomic<int> calls{0};
+  const SearchResult r = hda(task, "blind", 12.0, 2, false, [&]() -> std::optional<SearchStatus> {
+    if (++calls > 20) return SearchStatus::TIME_LIMIT;
+    return std::nullopt;
+  });
+  EXPECT_EQ(r.status, SearchStatus::TIME_LIMIT);
+  EXPECT_TRUE(r.plan.empty());
 }
 
 TEST(Hda, NoPlanWithinTheHorizonIsUnsolvable) {
