@@ -11,6 +11,21 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr std::size_t kCellsPerStretch = 256;
 constexpr std::size_t kStride = 1;       // slices between the starts the table keeps
 constexpr std::size_t kCurrentStep = 1;  // cells between the current stretch's candidates
+// The pairs table holds (resets + 1) x rows x progress cells doubles: on a
+// long journey (the 50 m rover: 39 resets, 4096 slices, 5000 cm) that is
+// over 10 GB at 256 cells a stretch. Coarser cells keep it within the
+// budget; progress is still rounded down, so the bound stays admissible,
+// only less tight.
+constexpr double kTableBudget = 1 << 26;  // doubles (512 MB)
+constexpr std::size_t kMinCellsPerStretch = 8;
+
+std::size_t cells_per_stretch(std::size_t rows, int max_resets, double max_progress, double gain) {
+  const double stretches = std::ceil(max_progress / gain) + 2;
+  const double per_cell = static_cast<double>(std::max(max_resets, 1) + 1) * static_cast<double>(rows) * stretches;
+  const double fit = std::floor(kTableBudget / per_cell);
+  return static_cast<std::size_t>(std::clamp(fit, static_cast<double>(kMinCellsPerStretch),
+                                             static_cast<double>(kCellsPerStretch)));
+}
 }  // namespace
 
 StretchSchedule::StretchSchedule(SliceRates rates, KinematicBound& kinematics, double gain, double dwell_seconds,
@@ -18,8 +33,9 @@ StretchSchedule::StretchSchedule(SliceRates rates, KinematicBound& kinematics, d
     : rates_(std::move(rates)), kinematics_(kinematics), gain_(gain), dwell_(dwell_seconds) {
   const std::size_t n = slices();
   const double w = rates_.width;
-  cell_ = gain_ / static_cast<double>(kCellsPerStretch);
-  stretch_cells_ = kCellsPerStretch + 1;
+  const std::size_t cells = cells_per_stretch((n + kStride - 1) / kStride, max_resets, max_progress, gain_);
+  cell_ = gain_ / static_cast<double>(cells);
+  stretch_cells_ = cells + 1;
   progress_cells_ = static_cast<std::size_t>(std::ceil(max_progress / cell_)) + 2;
   max_resets_ = static_cast<std::size_t>(std::max(0, max_resets));
   dwell_prefix_.assign(n + 1, 0.0);

@@ -31,7 +31,62 @@ std::optional<SearchResult> first_plan(const core::Task& task, core::Simulator& 
   return r;
 }
 
+// When the greedy search takes over: a tenth of the time limit, at most
+// greedy_after seconds.
+double switch_time(const SearchOptions& o) {
+  return std::isfinite(o.time_limit) ? std::min(o.greedy_after, o.time_limit / 10) : o.greedy_after;
+}
+
+// The greedy plan as the result, with what the other search proved and did.
+SearchResult with_first_plan(const SearchResult& plan, const SearchResult& searched, double lower, bool sound,
+                             double found_at, double seconds) {
+  SearchResult best = plan;
+  best.lower_bound = std::min(lower, best.cost);
+  best.optimal = sound && best.lower_bound >= best.cost - 1e-9;
+  if (!sound) best.lower_bound = std::numeric_limits<double>::quiet_NaN();
+  best.stats = searched.stats;
+  best.stats.expanded += plan.stats.expanded;
+  best.stats.generated += plan.stats.generated;
+  best.stats.evaluated += plan.stats.evaluated;
+  best.stats.first_plan_cost = plan.cost;
+  best.stats.first_plan_seconds = found_at;
+  best.stats.search_seconds = seconds;
+  return best;
+}
+
 }  // namespace
+
+SearchResult bounded_search(const core::Task& task, core::Simulator& sim, const TaskFacts& facts,
+                            Heuristic& heuristic, const SearchOptions& options) {
+  const Clock::time_point start = Clock::now();
+  BestFirstSearch engine(task, sim, facts, heuristic, options);
+  engine.begin();
+  std::optional<SearchResult> greedy;
+  double found_at = std::numeric_limits<double>::quiet_NaN();
+  bool tried = false;
+  while (engine.advance() == SearchEngine::Step::CONTINUE) {
+    if (tried || engine.found() || since(start) < switch_time(options)) continue;
+    tried = true;
+    const double limit = options.time_limit;
+    const double left = std::isfinite(limit) ? (limit - since(start)) / 2 : options.greedy_after * 10;
+    announce(options, "[bound] no plan yet after " + std::to_string(since(start)) +
+                          " s: greedy best-first search for a first plan");
+    greedy = first_plan(task, sim, facts, heuristic, options, left);
+    if (!greedy) continue;
+    found_at = since(start);
+    engine.offer_plan(greedy->cost);
+  }
+  SearchResult r = engine.end();
+  if (!greedy || r.status == SearchStatus::SOLVED) return r;  // its own plan, or none at all
+  const bool sound = heuristic.admissible() && options.precision == 0.0;
+  SearchResult best = with_first_plan(*greedy, r, engine.open_bound(), sound, found_at, since(start));
+  std::ostringstream line;
+  line.precision(8);
+  line << "[bound] " << (best.optimal ? "optimal" : "best plan") << ": the greedy plan, cost " << best.cost
+       << ", lower bound " << best.lower_bound;
+  announce(options, line.str());
+  return best;
+}
 
 SearchResult anytime_search(const core::Task& task, core::Simulator& sim, const TaskFacts& facts,
                             Heuristic& heuristic, const SearchOptions& options) {
@@ -41,7 +96,7 @@ SearchResult anytime_search(const core::Task& task, core::Simulator& sim, const 
   BestFirstSearch astar(task, sim, facts, heuristic, optimal);
   astar.begin();
   const double limit = options.time_limit;
-  const double switch_at = std::isfinite(limit) ? std::min(options.greedy_after, limit / 10) : options.greedy_after;
+  const double switch_at = switch_time(options);
   std::optional<SearchResult> incumbent;
   double found_at = std::numeric_limits<double>::quiet_NaN();
   bool tried_greedy = false;

@@ -15,6 +15,14 @@
 
 namespace pddl::planner {
 
+// --bound (best_first.h) with the same first-plan rescue: when the
+// weighted search has no plan after the same short while, greedy
+// best-first search looks for one, and its cost becomes the bounded
+// search's incumbent (a long journey's first plan can take weighted A*
+// minutes: the 50 m rover's, more than nine).
+SearchResult bounded_search(const core::Task& task, core::Simulator& sim, const TaskFacts& facts,
+                            Heuristic& heuristic, const SearchOptions& options);
+
 SearchResult anytime_search(const core::Task& task, core::Simulator& sim, const TaskFacts& facts,
                             Heuristic& heuristic, const SearchOptions& options);
 

@@ -23,6 +23,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <queue>
 #include <vector>
 
@@ -39,7 +40,13 @@ class BestFirstSearch final : public SearchEngine {
   // reaches it: then nothing cheaper exists.
   void set_upper_bound(double cost) { upper_bound_ = cost; }
   double open_bound() const override;
-  bool found() const { return best_goal_.valid(); }
+  // Bounded: a plan of this cost was found elsewhere (a greedy search,
+  // anytime.h): it is the incumbent until a cheaper one is popped, and the
+  // search ends once the bound holds for it (the result then has no plan
+  // of its own, and open_bound() is the proven lower bound).
+  void offer_plan(double cost);
+  // A plan is known: popped here, or offered.
+  bool found() const { return std::isfinite(best_g_); }
 
  private:
   struct OpenEntry {

@@ -69,19 +69,24 @@ void BestFirstSearch::announce_bound(const char* why) {
   announced_at_ = elapsed();
 }
 
-void BestFirstSearch::bounded_goal(StateId id, const core::State& s) {
-  const double g = space_.node(id).g;
-  if (g >= best_g_) return;
-  best_g_ = g;
-  best_goal_ = id;
-  best_goal_state_ = s;
-  upper_bound_ = g;  // states that cannot beat it are cut from now on
+void BestFirstSearch::offer_plan(double cost) {
+  if (cost >= best_g_) return;
+  best_g_ = cost;
+  upper_bound_ = cost;  // states that cannot beat it are cut from now on
   if (++stats_.plans_found == 1) {
-    stats_.first_plan_cost = g;
+    stats_.first_plan_cost = cost;
     stats_.first_plan_seconds = elapsed();
   }
   lower_ = std::max(lower_, std::min(best_g_, least_open_f()));
   announce_bound(("plan " + std::to_string(stats_.plans_found)).c_str());
+}
+
+void BestFirstSearch::bounded_goal(StateId id, const core::State& s) {
+  const double g = space_.node(id).g;
+  if (g >= best_g_) return;
+  best_goal_ = id;
+  best_goal_state_ = s;
+  offer_plan(g);
 }
 
 bool BestFirstSearch::bound_holds() {
@@ -113,8 +118,8 @@ SearchEngine::Step BestFirstSearch::step_bounded() {
 }
 
 void BestFirstSearch::finish_bounded() {
-  if (!best_goal_.valid()) return;
   lower_ = std::max(lower_, std::min(best_g_, least_open_f()));
+  if (!best_goal_.valid() || space_.node(best_goal_).g > best_g_) return;  // the offered plan is the best
   const double metric = task_.metric ? sim_.metric_value(best_goal_state_) : best_goal_state_.time;
   space_.extract(best_goal_, best_goal_state_, metric, result_);
   result_.status = SearchStatus::SOLVED;

@@ -28,7 +28,8 @@ SearchResult search(const core::Task& task, core::Simulator& sim, const TaskFact
       facts.metric_nonnegative) {
     return hda_search(task, sim, facts, heuristic, options);
   }
-  if (options.mode == SearchMode::ANYTIME && !bounded) return anytime_search(task, sim, facts, heuristic, options);
+  if (bounded) return bounded_search(task, sim, facts, heuristic, options);
+  if (options.mode == SearchMode::ANYTIME) return anytime_search(task, sim, facts, heuristic, options);
   BestFirstSearch engine(task, sim, facts, heuristic, options);
   return engine.run();
 }

@@ -12,7 +12,7 @@ namespace pddl::planner::testing {
 namespace {
 
 SearchResult bounded(const core::Task& task, const std::string& heuristic, double horizon, double w,
-                     SearchMode mode) {
+                     SearchMode mode, double greedy_after = 1.0) {
   core::Simulator sim(task);
   const TaskFacts facts = analyse_task(task, {horizon, true});
   auto h = make_heuristic(heuristic, task, facts, HeuristicOptions{1.0, horizon, true});
@@ -20,6 +20,7 @@ SearchResult bounded(const core::Task& task, const std::string& heuristic, doubl
   so.horizon = horizon;
   so.bound = w;
   so.mode = mode;
+  so.greedy_after = greedy_after;
   return search(task, sim, facts, *h, so);
 }
 
@@ -62,6 +63,26 @@ TEST_P(Bounded, AnytimeGoesOnToTheProvenOptimum) {
     EXPECT_NEAR(r.lower_bound, optimum, 1e-6) << c.name;
     EXPECT_GE(r.stats.plans_found, 1) << c.name;
     EXPECT_GE(r.stats.first_plan_cost, r.cost - 1e-9) << c.name;
+  }
+}
+
+TEST_P(Bounded, AGreedyFirstPlanKeepsTheBound) {
+  // greedy_after 0: greedy best-first search gives the first plan at once
+  // (anytime.h), and the bounded search must still prove its gap or beat it.
+  const Case& c = GetParam();
+  core::Task task = ground_or_fail(c.domain, c.problem);
+  const double optimum = Enumerator(task, 1.0, c.horizon, 3).solve();
+  for (double w : {0.0, 0.2}) {
+    SearchResult r = bounded(task, "progress", c.horizon, w, SearchMode::OPTIMAL, 0.0);
+    ASSERT_EQ(r.status, SearchStatus::SOLVED) << c.name;
+    EXPECT_GE(r.stats.plans_found, 1) << c.name;
+    EXPECT_LE(r.cost, (1 + w) * optimum + 1e-6) << c.name;
+    ASSERT_TRUE(std::isfinite(r.lower_bound)) << c.name;
+    EXPECT_LE(r.lower_bound, optimum + 1e-6) << c.name;
+    EXPECT_LE(r.cost, (1 + w) * r.lower_bound + 1e-6) << c.name;
+    if (w == 0.0) {
+      EXPECT_NEAR(r.cost, optimum, 1e-6) << c.name;
+    }
   }
 }
 
