@@ -241,7 +241,11 @@ bool check_plan(const core::Task& task, const RunOptions& opt, const SearchOptio
   jr["validation"] = {{"valid", valid}, {"metric", check.metric}, {"message", why}};
   if (!opt.quiet) {
     err << "[check] continuous-time replay (VAL reading, exact/adaptive integration): "
-        << (valid ? "plan valid" : "plan INVALID: " + why) << ", metric " << check.metric << '\n';
+        << (valid ? "plan valid" : "plan INVALID: " + why);
+    // No metric: the search minimised total time, which the end time is.
+    if (task.metric) err << ", metric " << check.metric;
+    else err << ", total time " << check.end_time;
+    err << '\n';
   }
   return valid;
 }
@@ -384,7 +388,10 @@ int run(const RunOptions& opt, std::ostream& out, std::ostream& err) {
   }
   nlohmann::json json = {{"domain", opt.domain}, {"problem", opt.problem}, {"rounds", nlohmann::json::array()},
                          {"facts", facts_lines}};
-  int code = plan(task, facts, opt, json, out, err);
+  // A universal plan (--universal) or a query of one (--policy) instead of a plan.
+  int code = opt.universal.wanted()
+                       ? universal::run_universal(task, facts, opt.search, opt.universal, opt.quiet, &json, out, err)
+                       : plan(task, facts, opt, json, out, err);
   if (!opt.json_out.empty()) {
     core::set_phase("writing the JSON");
     json["exit_code"] = code;

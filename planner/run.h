@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "planner/search/search.h"
+#include "planner/universal/universal.h"
 
 namespace pddl::planner {
 
@@ -16,7 +17,7 @@ struct RunOptions {
   bool parse_only = false;
   bool strict = false;
   SearchOptions search;
-  std::string heuristic;  // empty = trr (optimal) or goal-count (satisficing)
+  std::string heuristic;  // "" or "auto" (every mode): progress where its bound applies, else trr (both admissible)
   bool satisficing = false;
   bool optimal = false;  // A* only, no greedy first plan
   bool no_dominance = false;
@@ -33,6 +34,7 @@ struct RunOptions {
   bool report = false;
   bool explain = false;  // print what the analysis proved about the task (analysis/task_facts.h)
   bool quiet = false;
+  universal::UniversalOptions universal;  // --universal, --policy (docs/universal.md)
 };
 
 // Returns the process exit code (core/load/exit_codes.h). Stops between

@@ -134,7 +134,8 @@ inline auto small_tasks() {
                            Case{"kinematic", kCart4m.c_str(), kCartProblem, 14.0},
                            Case{"ranged-durative", kHeaterDomain, kHeaterProblem, 12.0},
                            Case{"goal-by-waiting", kValveDomain, kValveProblem, 12.0},
-                           Case{"long-forced-wait", kDoorDomain, kDoorProblem, 12.0});
+                           Case{"long-forced-wait", kDoorDomain, kDoorProblem, 12.0},
+                           Case{"reach-and-stop", kCarDomain, kCarProblem, 10.0});
 }
 
 // A test name from a case name.
