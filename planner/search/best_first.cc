@@ -39,24 +39,12 @@ void BestFirstSearch::consider(std::int32_t parent, const Label& label, const co
   }
   NodeInfo info{g, h, s.time, parent, label, false, false, !s.fired_now.empty(), ends_now};
   const StateId id = space_.add(s, info);
+  if (bounded()) {
+    open_.push({g + search_weight() * h, h, seq_++, id.value()});
+    by_f_.push({g + h, id.value()});
+    return;
+  }
   open_.push({greedy() ? h : g + h, greedy() ? g : h, seq_++, id.value()});
-}
-
-// The root, a snap, or time passing that ends a durative action exactly
-// now: VAL checks the goal at the plan's last happening, so a goal reached
-// by waiting alone counts only with --wait-for-goal.
-bool BestFirstSearch::goal_at_a_happening(StateId id) const {
-  const NodeInfo& node = space_.node(id);
-  if (options_.wait_for_goal || node.parent < 0 || node.label.kind == Label::Kind::SNAP) return true;
-  return node.ends_now;
-}
-
-// A goal state: the goal holds where the reading allows it, and no open
-// instance still runs (its end is a decision the plan must take).
-bool BestFirstSearch::is_goal(StateId id, const core::State& s) const {
-  for (const core::RunningAction& r : s.running)
-    if (r.open) return false;
-  return sim_.goal_holds(s) && goal_at_a_happening(id);
 }
 
 void BestFirstSearch::expand(StateId id, const core::State& s) {
@@ -64,13 +52,12 @@ void BestFirstSearch::expand(StateId id, const core::State& s) {
   parent_g_ = space_.node(id).g;
   successors_.generate(s, prunes_, [&](const Label& label, const core::State& succ) {
     // Did this step end a durative action exactly now (a happening VAL sees)?
-    bool ends_now = false;
-    for (const core::RunningAction& r : s.running) ends_now = ends_now || std::fabs(r.end() - succ.time) <= 1e-9;
-    consider(id.value(), label, succ, ends_now);
+    consider(id.value(), label, succ, ends_now(s, succ));
   });
 }
 
 SearchEngine::Step BestFirstSearch::step() {
+  if (bounded()) return step_bounded();
   while (!open_.empty()) {
     const OpenEntry top = open_.top();
     if (!greedy() && !negative_ && top.primary >= upper_bound_ - 1e-9) return Step::DONE;  // the known plan is optimal
@@ -104,7 +91,9 @@ SearchEngine::Step BestFirstSearch::step() {
 }
 
 void BestFirstSearch::finish(bool stopped) {
-  if (best_goal_.valid() && (!stopped || negative_)) {
+  if (bounded()) {
+    finish_bounded();
+  } else if (best_goal_.valid() && (!stopped || negative_)) {
     const double metric = task_.metric ? sim_.metric_value(best_goal_state_) : best_goal_state_.time;
     space_.extract(best_goal_, best_goal_state_, metric, result_);
     result_.status = SearchStatus::SOLVED;

@@ -6,8 +6,24 @@
 // when they are all non-negative. When one is negative the search notes it,
 // keeps going past the first goal as a branch and bound over the whole
 // space within the horizon, and returns the best plan it saw.
+//
+// Bounded (SearchOptions::bound = w >= 0, best_first_bound.cc): the open
+// list is ordered by g + W h (weighted A*), and a second heap holds every
+// open record by g + h. As in optimistic search (Thayer and Ruml, 2008),
+// W = 1 + max(2 w, 0.1) looks for plans more greedily than the bound asks,
+// since the bound is proven on the second heap, not by W: on the 10 m
+// rover, W = 1.01 found no plan in 100 s where W = 1.1 found one in 7 s. Records are never reopened in place: a
+// cheaper path to a stored state is a new record (search_space.h), so some
+// record on an optimal path is always open with its optimal g, and the
+// least g + h open (L) is at most the optimum C*. Once a plan of cost C is
+// known, expansions alternate between the two heaps (the first finds
+// cheaper plans, the second raises L), states with g + h >= C are cut, and
+// the search stops when C <= (1 + w) L (OPTIMAL) or C <= L (ANYTIME, or
+// the limits first): C / L - 1 is the proven gap.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <queue>
 #include <vector>
 
@@ -23,8 +39,14 @@ class BestFirstSearch final : public SearchEngine {
   // above it are not kept, and the search is over once the least f open
   // reaches it: then nothing cheaper exists.
   void set_upper_bound(double cost) { upper_bound_ = cost; }
-  double open_bound() const override { return open_.empty() ? stats_.last_f : open_.top().primary; }
-  bool found() const { return best_goal_.valid(); }
+  double open_bound() const override;
+  // Bounded: a plan of this cost was found elsewhere (a greedy search,
+  // anytime.h): it is the incumbent until a cheaper one is popped, and the
+  // search ends once the bound holds for it (the result then has no plan
+  // of its own, and open_bound() is the proven lower bound).
+  void offer_plan(double cost);
+  // A plan is known: popped here, or offered.
+  bool found() const { return std::isfinite(best_g_); }
 
  private:
   struct OpenEntry {
@@ -49,13 +71,30 @@ class BestFirstSearch final : public SearchEngine {
 
   // A successor (or the root, parent < 0): dominance, heuristic, open list.
   void consider(std::int32_t parent, const Label& label, const core::State& s, bool ends_now);
-  // Is record `id` reached by a happening VAL would see as the plan's last?
-  bool goal_at_a_happening(StateId id) const;
   bool greedy() const { return options_.mode == SearchMode::SATISFICING; }
-  bool is_goal(StateId id, const core::State& s) const;
+  bool bounded() const { return !greedy() && options_.bound >= 0.0 && !negative_; }
+  double search_weight() const { return 1.0 + std::max(2.0 * options_.bound, 0.1); }
+  // Bounded: the next record to expand (from either heap, see above), or
+  // -1 when both are empty; a goal ends the search once the bound holds.
+  Step step_bounded();
+  void finish_bounded();
+  std::int32_t pop_bounded();
+  // Bounded: a goal popped (a cheaper plan?), and whether the bound holds.
+  void bounded_goal(StateId id, const core::State& s);
+  bool bound_holds();
+  // Bounded: the least g + h of the records still open (stale entries
+  // dropped first); +inf when none.
+  double least_open_f();
+  void announce_bound(const char* why);
   void expand(StateId id, const core::State& s);
 
   std::priority_queue<OpenEntry, std::vector<OpenEntry>, OpenCompare> open_;
+  // Bounded: (g + h, id) of every record pushed, least first (lazy deletion).
+  using FEntry = std::pair<double, std::int32_t>;
+  std::priority_queue<FEntry, std::vector<FEntry>, std::greater<>> by_f_;
+  bool take_by_f_ = false;  // bounded: alternate heaps once a plan is known
+  double lower_ = 0.0;      // bounded: the last proven lower bound
+  double announced_at_ = -1.0;
   std::uint64_t seq_ = 0;
   double metric0_ = 0.0;
   double parent_g_ = 0.0;
