@@ -41,6 +41,15 @@ double switch_time(const SearchOptions& o) {
 }
 
 // The greedy plan as the result, with what the other search proved and did.
+// The greedy first-plan search's time: at most half of what is left, and at
+// most kGreedyShare times the wait before it: where greedy search wanders
+// (the lander: no plan in 26 s, where A* proves the optimum in 1.5 s), the
+// main search must get the time back.
+double greedy_budget(const SearchOptions& o, double elapsed) {
+  const double cap = kGreedyShare * std::max(switch_time(o), 1.0);
+  return std::isfinite(o.time_limit) ? std::min(cap, (o.time_limit - elapsed) / 2) : cap;
+}
+
 SearchResult with_first_plan(const SearchResult& plan, const SearchResult& searched, double lower, bool sound,
                              double found_at, double seconds) {
   SearchResult best = plan;
@@ -70,8 +79,7 @@ SearchResult bounded_search(const core::Task& task, core::Simulator& sim, const 
   while (engine.advance() == SearchEngine::Step::CONTINUE) {
     if (tried || engine.found() || since(start) < switch_time(options)) continue;
     tried = true;
-    const double limit = options.time_limit;
-    const double left = std::isfinite(limit) ? (limit - since(start)) / 2 : options.greedy_after * 10;
+    const double left = greedy_budget(options, since(start));
     announce(options, "[bound] no plan yet after " + std::to_string(since(start)) +
                           " s: greedy best-first search for a first plan");
     greedy = first_plan(task, sim, facts, heuristic, options, left);
@@ -98,7 +106,6 @@ SearchResult anytime_search(const core::Task& task, core::Simulator& sim, const 
   optimal.mode = SearchMode::OPTIMAL;
   BestFirstSearch astar(task, sim, facts, heuristic, optimal);
   astar.begin();
-  const double limit = options.time_limit;
   const double switch_at = switch_time(options);
   std::optional<SearchResult> incumbent;
   double found_at = std::numeric_limits<double>::quiet_NaN();
@@ -107,11 +114,7 @@ SearchResult anytime_search(const core::Task& task, core::Simulator& sim, const 
   while ((step = astar.advance()) == SearchEngine::Step::CONTINUE) {
     if (tried_greedy || since(start) < switch_at) continue;
     tried_greedy = true;
-    // At most half of what is left, and at most ten times the wait before
-    // it: where greedy search wanders (the lander: no plan in 26 s, where
-    // A* proves the optimum in 1.5 s), A* must get the time back.
-    const double half = std::isfinite(limit) ? (limit - since(start)) / 2 : kGreedyShare * switch_at;
-    const double left = std::min(half, kGreedyShare * std::max(switch_at, 1.0));
+    const double left = greedy_budget(options, since(start));
     announce(options, "[anytime] A* has no plan yet after " + std::to_string(since(start)) +
                           " s: greedy best-first search for a first plan");
     incumbent = first_plan(task, sim, facts, heuristic, options, left);

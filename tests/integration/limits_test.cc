@@ -144,8 +144,9 @@ TEST(Limits, AFailedAllocationUnderAMemoryLimitIsThatLimit) {
 
 TEST(Limits, TheFirstLimitReachedGivesTheCode) {
   // The deadline comes while the problem is read, long before the memory
-  // ceiling would (the whole problem takes about 2 GB).
-  Child c = run({{PLANNER_EXE, TANK_DOMAIN, big_problem(50), "--time-limit", "1", "--memory-limit", "150"}});
+  // ceiling would (the whole problem takes about 2 GB; reading reaches
+  // 150 MB in 0.7 s on an idle machine, so the ceiling is far above that).
+  Child c = run({{PLANNER_EXE, TANK_DOMAIN, big_problem(50), "--time-limit", "1", "--memory-limit", "1200"}});
   EXPECT_EQ(c.code, 5) << c.err;
 }
 
