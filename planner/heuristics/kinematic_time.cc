@@ -92,7 +92,8 @@ bool KinematicTime::reachable(const Motion& m, const MotionTarget& t, double x0,
 double KinematicTime::first_time(const Motion& m, const MotionTarget& t, const core::State& s) const {
   const double x0 = s.values[m.x.index()], v = s.values[m.v.index()];
   if (std::isnan(x0) || std::isnan(v)) return 0.0;
-  std::vector<double> starts{v};
+  std::vector<double>& starts = starts_;
+  starts.assign(1, v);
   for (const Motion::Jump& j : m.jumps)
     if (j.from.contains(v)) starts.push_back(j.to);
   // The instants the target can be met at: ticks, and for a durative end
@@ -113,15 +114,18 @@ double KinematicTime::estimate(const core::State& s) const {
   for (const Motion& m : motions_) {
     // A goal atom already true needs achieving again only when x must still
     // move and every achiever freezes x: then x leaving its band ends it.
-    std::vector<char> skip(self + 1, 0);
+    std::vector<char>& skip = skip_;
+    skip.assign(self + 1, 0);
     for (const MotionTarget& t : m.targets) {
       if (t.goal_atom == SIZE_MAX || !s.atoms[goal_atoms_[t.goal_atom].index()]) continue;
       if (!t.frozen || t.x.contains(s.values[m.x.index()])) skip[t.goal_atom] = 1;
     }
     // Per goal atom (or the goal itself): the least over its achievers'
     // targets; the goal needs them all.
-    std::vector<double> least(self + 1, kInf);
-    std::vector<char> used(self + 1, 0);
+    std::vector<double>& least = least_;
+    std::vector<char>& used = used_;
+    least.assign(self + 1, kInf);
+    used.assign(self + 1, 0);
     for (const MotionTarget& t : m.targets) {
       const std::size_t slot = t.goal_atom == SIZE_MAX ? self : t.goal_atom;
       if (skip[slot]) continue;

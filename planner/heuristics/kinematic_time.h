@@ -40,6 +40,10 @@ class KinematicTime {
   double dt_;
   double horizon_;
   std::vector<core::AtomId> goal_atoms_;
+  // Scratch of estimate() and first_time(), kept to spare an allocation a
+  // state (estimate() is called on every state the search generates).
+  mutable std::vector<char> skip_, used_;
+  mutable std::vector<double> least_, starts_;
 };
 
 }  // namespace pddl::planner

@@ -11,8 +11,7 @@ std::vector<WrittenStep> schedule_for_val(const core::Task& task, const std::vec
                                           double epsilon, bool one_happening) {
   // Times are kept exactly as they will be printed, so that the plan the
   // planner checks is the plan a reader of its output gets.
-  const double scale = std::pow(10.0, time_decimals(epsilon));
-  auto printed = [scale](double t) { return std::round(t * scale) / scale; };
+  auto printed = [epsilon](double t) { return core::printed_time(t, epsilon); };
   std::vector<double> at(plan.size());
   // What the search did after a fixed-duration action's end (at the end's
   // instant or later) is written after the end: VAL reads an end and a step
@@ -77,7 +76,6 @@ int time_decimals(double epsilon) { return core::plan_time_decimals(epsilon); }
 core::ReplayResult fit_to_val(const core::Task& task, std::vector<WrittenStep>& steps,
                               const core::SimOptions& options, double epsilon, int max_moves,
                               double end_time) {
-  const double scale = std::pow(10.0, time_decimals(epsilon));
   core::ReplayResult r = core::replay(task, to_resolved(steps), options, epsilon, nullptr, end_time);
   for (int move = 0; move < max_moves && !r.valid(); ++move) {
     if (r.outcome.violation != core::Violation::PRECONDITION || r.failed_step < 0) break;
@@ -85,7 +83,7 @@ core::ReplayResult fit_to_val(const core::Task& task, std::vector<WrittenStep>& 
     auto i = static_cast<std::size_t>(r.failed_step);
     const double instant = steps[i].instant;
     for (std::size_t j = i; j < steps.size() && steps[j].instant == instant; ++j) {
-      steps[j].time = std::round((steps[j].time + epsilon) * scale) / scale;
+      steps[j].time = core::printed_time(steps[j].time + epsilon, epsilon);
     }
     r = core::replay(task, to_resolved(steps), options, epsilon, nullptr, end_time);
   }
@@ -96,8 +94,7 @@ std::optional<double> plan_end_after_waiting(const std::vector<WrittenStep>& ste
   double last = 0.0;
   for (const WrittenStep& w : steps) last = std::max(last, w.time + (w.duration ? *w.duration : 0.0));
   if (goal_time <= last + epsilon / 2) return std::nullopt;
-  const double scale = std::pow(10.0, time_decimals(epsilon));
-  return std::round(goal_time * scale) / scale;
+  return core::printed_time(goal_time, epsilon);
 }
 
 void write_plan(std::ostream& out, const std::vector<WrittenStep>& steps, int decimals, std::optional<double> end) {

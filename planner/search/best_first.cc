@@ -63,18 +63,10 @@ SearchEngine::Step BestFirstSearch::step() {
     if (!greedy() && !negative_ && top.primary >= upper_bound_ - 1e-9) return Step::DONE;  // the known plan is optimal
     open_.pop();
     const StateId id(top.id);
-    NodeInfo& node = space_.node(id);
-    if (node.closed || node.dead) {  // superseded since it was queued
-      ++stats_.reopened_stale;
-      space_.release(id);
-      continue;
-    }
-    node.closed = true;
+    if (!space_.close(id, current_, stats_.reopened_stale)) continue;
     stats_.last_f = top.primary;
-    space_.state(id, current_);
-    space_.release(id);
     if (is_goal(id, current_)) {
-      if (node.g < best_g_) {
+      if (const NodeInfo& node = space_.node(id); node.g < best_g_) {
         best_g_ = node.g;
         best_goal_ = id;
         best_goal_state_ = current_;

@@ -132,16 +132,8 @@ SearchEngine::Step HdaWorker::step() {
     const OpenEntry top = open_.top();
     open_.pop();
     const StateId id(top.id);
-    NodeInfo& node = space_.node(id);
-    if (node.closed || node.dead) {  // superseded since it was queued
-      ++stats_.reopened_stale;
-      space_.release(id);
-      continue;
-    }
-    node.closed = true;
+    if (!space_.close(id, current_, stats_.reopened_stale)) continue;
     stats_.last_f = top.f;
-    space_.state(id, current_);
-    space_.release(id);
     if (is_goal(id, current_)) {
       offer_goal(id, current_);  // the others go on until none can beat it
     } else {

@@ -73,6 +73,19 @@ void SearchSpace::release(StateId id) {
   if (registry_.compact()) full_.erase(id.value());
 }
 
+bool SearchSpace::close(StateId id, core::State& out, std::int64_t& stale) {
+  NodeInfo& n = node(id);
+  const bool live = !n.closed && !n.dead;
+  if (live) {
+    n.closed = true;
+    state(id, out);
+  } else {
+    ++stale;
+  }
+  release(id);
+  return live;
+}
+
 std::size_t SearchSpace::memory_bytes() const {
   return registry_.memory_bytes() + nodes_.capacity() * sizeof(NodeInfo);
 }

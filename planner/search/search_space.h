@@ -57,6 +57,10 @@ class SearchSpace {
   // copy is dropped afterwards (release()).
   void state(StateId id, core::State& out) const;
   void release(StateId id);
+  // A record just popped from an open list: false (and ++stale) when it was
+  // closed or superseded since it was queued; else it is closed now and its
+  // state loaded into `out`.
+  bool close(StateId id, core::State& out, std::int64_t& stale);
 
   // The plan from the root to `goal`, whose state is `goal_state`.
   void extract(StateId goal, const core::State& goal_state, double metric, SearchResult& result) const;
