@@ -169,11 +169,42 @@ class Declarer {
     return out;
   }
 
+  // [DuplicateDeclaration] Names are lower-cased (PDDL is case-insensitive),
+  // so linear-car-simple--patty's (d) and (D) are one function declared
+  // twice. With the same signature the second declaration adds nothing: it
+  // is tolerated and the first one kept (VAL reads them as one too); with
+  // another signature it is an error.
+  void redeclared(const ast::SourceLocation& loc, const std::string& kind, const std::string& name,
+                  const ast::SourceLocation& first, bool same_signature) {
+    const std::string where = first.line > 0 ? " (first at line " + std::to_string(first.line) + ")" : "";
+    if (!same_signature) {
+      sink_.error(loc, "duplicate " + kind + " '" + name + "' with another signature" + where);
+      return;
+    }
+    const std::string error = "duplicate " + kind + " '" + name + "'" + where;
+    if (sink_.strict()) {
+      sink_.error(loc, error);
+    } else {
+      sink_.tolerated(loc, error + ": names are case-insensitive, so this declares the same " + kind +
+                               " again; read as one (tolerated)");
+    }
+  }
+
+  static bool same_types(const std::vector<ast::TypedName>& a, const std::vector<ast::TypedName>& b) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      if (a[i].types != b[i].types) return false;
+    }
+    return true;
+  }
+
   void declare_predicates() {
-    std::set<std::string> names;
+    std::unordered_map<std::string, const ast::PredicateDecl*> first;
     for (const ast::PredicateDecl& p : domain_.predicates) {
-      if (!names.insert(p.name).second) {
-        sink_.error(p.loc, "duplicate predicate '" + p.name + "'");
+      auto [it, fresh] = first.emplace(p.name, &p);
+      if (!fresh) {
+        redeclared(p.loc, "predicate", p.name, it->second->loc,
+                   same_types(p.params, it->second->params));
         continue;
       }
       symbols_.predicates.push_back({p.name, param_types(p.params, "predicate '" + p.name + "'"),
@@ -192,10 +223,13 @@ class Declarer {
   }
 
   void declare_functions() {
-    std::set<std::string> names;
+    std::unordered_map<std::string, const ast::FunctionDecl*> first;
     for (const ast::FunctionDecl& f : domain_.functions) {
-      if (!names.insert(f.name).second) {
-        sink_.error(f.loc, "duplicate function '" + f.name + "'");
+      auto [it, fresh] = first.emplace(f.name, &f);
+      if (!fresh) {
+        redeclared(f.loc, "function", f.name, it->second->loc,
+                   same_types(f.params, it->second->params) &&
+                       f.result_type == it->second->result_type);
         continue;
       }
       bool numeric = f.result_type == "number" || f.result_type.empty();

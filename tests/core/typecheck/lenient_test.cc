@@ -140,5 +140,42 @@ TEST(Lenient, MistypedArgumentIsAnErrorUnderStrict) {
                   "'?p' has type 'place' in precondition of action 'a'");
 }
 
+// [DuplicateDeclaration] linear-car-simple--patty declares (d) and (D), (a)
+// and (A): one name each in case-insensitive PDDL, and VAL reads them so.
+const char* kTwiceDomain =
+    "(define (domain car) (:requirements :fluents)\n"
+    "(:predicates (on ?x) (ON ?y))\n"
+    "(:functions (d) (v) (D))\n"
+    "(:action go :parameters () :precondition (> (D) 0) :effect (increase (d) 1)))\n";
+const char* kTwiceProblem =
+    "(define (problem p) (:domain car) (:init (= (d) 0) (= (D) 2)) (:goal (>= (d) 3)))\n";
+
+TEST(Lenient, DuplicateDeclaration) {
+  auto m = check(kTwiceDomain, kTwiceProblem, false);
+  ASSERT_EQ(m.size(), 2u);
+  EXPECT_EQ(m[0], "d.pddl:2:23: warning: duplicate predicate 'on' (first at line 2): names are "
+                  "case-insensitive, so this declares the same predicate again; read as one (tolerated)");
+  EXPECT_EQ(m[1], "d.pddl:3:22: warning: duplicate function 'd' (first at line 3): names are "
+                  "case-insensitive, so this declares the same function again; read as one (tolerated)");
+  auto l = ground_text(kTwiceDomain, kTwiceProblem);
+  ASSERT_TRUE(l.task) << messages(l.sink).back();
+  // One fluent d, given 0 then 2 in :init: the last value holds.
+  EXPECT_EQ(l.task->numvar_names, (std::vector<std::string>{"d"}));
+  EXPECT_EQ(l.task->initial_values, (std::vector<double>{2.0}));
+}
+
+TEST(Lenient, DuplicateDeclarationIsAnErrorUnderStrict) {
+  auto m = check(kTwiceDomain, kTwiceProblem, true);
+  ASSERT_GE(m.size(), 2u);
+  EXPECT_EQ(m[0], "d.pddl:2:23: error: duplicate predicate 'on' (first at line 2)");
+}
+
+TEST(Lenient, DuplicateDeclarationWithAnotherSignatureIsAnError) {
+  auto m = check("(define (domain car) (:requirements :fluents) (:functions (f) (F ?x)))\n",
+                 "(define (problem p) (:domain car) (:init) (:goal (and)))\n", false);
+  ASSERT_GE(m.size(), 1u);
+  EXPECT_EQ(m[0], "d.pddl:1:64: error: duplicate function 'f' with another signature (first at line 1)");
+}
+
 }  // namespace
 }  // namespace pddl::core
