@@ -80,11 +80,13 @@ TEST(TypeCheck, DuplicatePredicatesFunctionsConstantsAndObjects) {
                      "(:constants k k - object)\n"
                      "(:predicates (p) (p))\n"
                      "(:functions (f) (f)))\n",
-                 "(define (problem q) (:domain t) (:objects o o))\n");
+                 "(define (problem q) (:domain t) (:objects o o))\n", true);
+  // Under --strict; the lenient reading tolerates the predicate and the
+  // function ([DuplicateDeclaration], lenient_test.cc).
   ASSERT_EQ(m.size(), 4u);
   EXPECT_EQ(m[0], "d.pddl:2:15: error: duplicate constant 'k'");
-  EXPECT_EQ(m[1], "d.pddl:3:19: error: duplicate predicate 'p'");
-  EXPECT_EQ(m[2], "d.pddl:4:18: error: duplicate function 'f'");
+  EXPECT_EQ(m[1], "d.pddl:3:19: error: duplicate predicate 'p' (first at line 3)");
+  EXPECT_EQ(m[2], "d.pddl:4:18: error: duplicate function 'f' (first at line 4)");
   EXPECT_EQ(m[3], "p.pddl:1:45: error: duplicate object 'o'");
 }
 
