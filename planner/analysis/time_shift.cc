@@ -212,6 +212,11 @@ TaskConditions task_conditions(const core::Task& task) {
     for (const auto& es : e.effects) c.reactive.push_back(&es.condition);
   }
   for (const auto& p : task.processes) c.reactive.push_back(&p.precondition);
+  for (const auto& d : task.durative_actions) {
+    for (const Condition* k : {&d.at_start, &d.over_all, &d.at_end}) c.must_hold.push_back(k);
+    for (const auto* list : {&d.start_effects, &d.end_effects})
+      for (const auto& e : *list) c.reactive.push_back(&e.condition);
+  }
   for (const auto& ax : task.axioms) c.reactive.push_back(&ax.body);
   for (const auto& gc : task.global_constraints) c.must_hold.push_back(&gc);
   c.must_hold.push_back(&task.goal);
@@ -270,6 +275,15 @@ bool effects_keep_the_shift(const core::Task& task, const Analysis& an, const st
   for (const auto& ev : task.events)
     for (const auto& e : ev.effects)
       if (!ok(e)) return false;
+  for (const auto& d : task.durative_actions) {
+    for (const auto* list : {&d.start_effects, &d.end_effects})
+      for (const auto& e : *list)
+        if (!ok(e)) return false;
+    // A duration that read the time or a clock would make when an instance
+    // ends depend on when it started.
+    for (const auto& dc : d.duration)
+      if (an.reads_shifted(dc.bound) || !an.linear(dc.bound)) return false;
+  }
   return true;
 }
 
@@ -279,14 +293,17 @@ std::string rates_keep_the_shift(const core::Task& task, const Analysis& an, std
                                  const TaskBounds& bounds) {
   IntervalScratch scratch;
   IntervalContext ctx{bounds.clock_box, Interval::everything(), Interval::everything(), &task.externals};
-  for (const auto& p : task.processes) {
-    for (const auto& r : p.rates) {
-      if (!an.linear(r.rate)) return "a rate reads the time";
-      if (!an.reads_shifted(r.rate)) continue;
-      if (r.var.value() != accumulator) return "a rate other than the metric's reads a clock";
-      if (!grows_with_shift(r.rate, an, ctx, scratch)) {
-        return "the metric's rate may fall with the shift (only c * numerator / falling denominator is recognised)";
-      }
+  std::vector<const core::ContinuousEffect*> all;
+  for (const auto& p : task.processes)
+    for (const auto& r : p.rates) all.push_back(&r);
+  for (const auto& d : task.durative_actions)
+    for (const auto& r : d.continuous) all.push_back(&r);
+  for (const core::ContinuousEffect* r : all) {
+    if (!an.linear(r->rate)) return "a rate reads the time";
+    if (!an.reads_shifted(r->rate)) continue;
+    if (r->var.value() != accumulator) return "a rate other than the metric's reads a clock";
+    if (!grows_with_shift(r->rate, an, ctx, scratch)) {
+      return "the metric's rate may fall with the shift (only c * numerator / falling denominator is recognised)";
     }
   }
   return "";
@@ -320,7 +337,6 @@ TimeShift find_time_shift(const core::Task& task, const VariableRoles& roles, co
     return out;
   };
   if (!task.timed_effects.empty()) return off("timed effects happen at absolute times");
-  if (!task.durative_actions.empty()) return off("durative actions are not covered");
   std::int32_t accumulator = -1;
   if (std::string why = shift_metric(task, roles, accumulator); !why.empty()) return off(why);
 

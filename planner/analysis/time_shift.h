@@ -13,7 +13,12 @@
 // least as good, and the search keeps the earlier of two such states.
 //
 // The analysis proves this from the task's expressions, not from running it:
-//  - no timed effects and no durative actions (they carry absolute times);
+//  - no timed effects (they happen at absolute times). Durative actions are
+//    covered [ShiftedStarts]: their conditions are tests that must hold,
+//    their effects and rates obey the rules below, their durations read
+//    neither the time nor S, and the state key holds how long each running
+//    instance has run, not when it started (state_registry.h), so an
+//    instance started delta later in B ends delta later;
 //  - the shifted fluents S are the clock-like fluents (task_bounds.h) plus
 //    every fluent compared with one, which must change only by increase or
 //    decrease by constants; each moves at its clock's rate;

@@ -95,6 +95,11 @@ void StateRegistry::pack(const core::State& s) {
                        (std::uint64_t{r.max_open} << 34) | (std::uint64_t{old} << 35));
     if (old) {
       aged_starts_.push_back(r.start);
+    } else if (shift) {
+      // [ShiftedStarts] the key holds how long the instance has run; the
+      // tail keeps its start, so the state unpacks exactly.
+      scratch_.push_back(canonical_bits(s.time - r.start));
+      aged_starts_.push_back(r.start);
     } else {
       scratch_.push_back(canonical_bits(r.start));
     }
@@ -222,7 +227,14 @@ void StateRegistry::unpack_from(const std::uint64_t* w, std::size_t key_words, c
     r.max_open = (w[pos] >> 34) & 1U;
     const bool old = (w[pos] >> 35) & 1U;
     ++pos;
-    r.start = from_bits(old ? w[aged_at++] : w[pos++]);
+    if (old) {
+      r.start = from_bits(w[aged_at++]);
+    } else if (!shift_rate_.empty()) {
+      ++pos;  // [ShiftedStarts] the time run, in the key; the start is in the tail
+      r.start = from_bits(w[aged_at++]);
+    } else {
+      r.start = from_bits(w[pos++]);
+    }
     r.duration = from_bits(w[pos++]);
     r.min_duration = r.open ? from_bits(w[pos++]) : 0.0;
   }
