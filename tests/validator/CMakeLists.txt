@@ -14,3 +14,5 @@ pddl_add_rover_test(validator_policy_cli_test SOURCES policy_cli_test.cc LIBS nl
 add_dependencies(validator_policy_cli_test validate planner)
 target_compile_definitions(validator_policy_cli_test PRIVATE VALIDATE_EXE="$<TARGET_FILE:validate>"
   PLANNER_EXE="$<TARGET_FILE:planner>")
+# Issue #11: the powered descent's reach on the 1 s grid, in continuous time.
+pddl_add_test(validator_descent_reach_test SOURCES descent_reach_test.cc LIBS pddl_validator)
