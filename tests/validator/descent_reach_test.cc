@@ -36,7 +36,8 @@ std::optional<core::Task> load(const fs::path& problem) {
 }
 
 // p20 with d_final far away, so that no schedule crashes and every replay
-// runs to the end of `falling` (whose at-end condition then fails).
+// runs to the end of `falling` (whose at-end condition then fails). One file
+// per test, since ctest runs the tests of this file in parallel processes.
 fs::path far_ground() {
   std::ifstream in(kDir / "prob_earth20.pddl");
   std::stringstream text;
@@ -46,7 +47,8 @@ fs::path far_ground() {
   std::size_t at = s.find(from);
   EXPECT_NE(at, std::string::npos);
   if (at != std::string::npos) s.replace(at, from.size(), "(= d_final 1000000)");
-  fs::path out = fs::path(::testing::TempDir()) / "descent_far_ground.pddl";
+  const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  fs::path out = fs::path(::testing::TempDir()) / ("descent_far_ground_" + test + ".pddl");
   std::ofstream(out) << s;
   return out;
 }
