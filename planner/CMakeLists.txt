@@ -19,5 +19,5 @@ target_include_directories(pddl_planner PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(pddl_planner PUBLIC pddl_planner_output pddl_planner_universal pddl_planner_search pddl_core
   PRIVATE nlohmann_json::nlohmann_json)
 
-add_executable(planner main.cc)
+add_executable(planner main.cc cli_options.cc)
 target_link_libraries(planner PRIVATE pddl_planner CLI11::CLI11)
