@@ -27,6 +27,14 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 2 CONFIG REQUIRED)
 # xxHash is used header-only (XXH_INLINE_ALL) for the planner's state hashing.
 find_path(XXHASH_INCLUDE_DIR xxhash.h REQUIRED)
+# MPI is optional: with it, planner-mpi shares A* out over processes
+# (planner/search/mpi/); without it, planner-mpi only says that it is missing.
+find_package(MPI COMPONENTS CXX QUIET)
+if(MPI_CXX_FOUND)
+  message(STATUS "MPI ${MPI_CXX_VERSION} found: building planner-mpi")
+else()
+  message(STATUS "MPI not found: planner-mpi will only say so (apt-get install libopenmpi-dev openmpi-bin)")
+endif()
 
 add_subdirectory(parser)
 add_subdirectory(core)

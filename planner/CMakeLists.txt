@@ -8,6 +8,9 @@
 #   universal/   universal plans: the whole reachable space, cost to go, the table
 #   output/      the plan for VAL, the report, statistics
 #   run.cc       the whole flow behind `planner`, main.cc its command line
+#                (cli_options.cc, shared with planner-mpi)
+#   mpi_main.cc  `planner-mpi`: the same run with A* over MPI ranks (only
+#                when CMake finds MPI; else mpi_absent.cc says so)
 add_subdirectory(analysis)
 add_subdirectory(heuristics)
 add_subdirectory(search)
@@ -21,3 +24,11 @@ target_link_libraries(pddl_planner PUBLIC pddl_planner_output pddl_planner_unive
 
 add_executable(planner main.cc cli_options.cc)
 target_link_libraries(planner PRIVATE pddl_planner CLI11::CLI11)
+
+if(MPI_CXX_FOUND)
+  add_executable(planner-mpi mpi_main.cc cli_options.cc)
+  target_link_libraries(planner-mpi PRIVATE pddl_planner pddl_planner_search_mpi CLI11::CLI11)
+else()
+  add_executable(planner-mpi mpi_absent.cc)
+  target_link_libraries(planner-mpi PRIVATE pddl_core)
+endif()

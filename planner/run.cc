@@ -43,6 +43,12 @@ void print_statistics(std::ostream& err, const SearchResult& r, double dt) {
         << (r.optimal ? " (optimal)" : "") << "\n";
   }
   if (s.threads > 1) err << "[search] HDA* on " << s.threads << " threads (the counts above are their sums)\n";
+  if (s.ranks > 1) {
+    err << "[search] HDA* on " << s.ranks << " MPI ranks (the counts above are their sums; peak memory is the largest "
+        << "rank's); expanded by rank:";
+    for (std::int64_t e : s.expanded_by_rank) err << ' ' << e;
+    err << "\n";
+  }
   err << "[search] " << s.search_seconds << " s, peak memory " << s.peak_rss_kb / 1024 << " MB, "
       << "registry " << s.registry_bytes / 1024 << " KB";
   if (s.stored_states > 0) err << " (" << s.registry_bytes / s.stored_states << " bytes a stored state)";
@@ -79,6 +85,8 @@ nlohmann::json statistics_json(const SearchResult& r) {
     if (s.plans_found > 0) j["plans_found"] = s.plans_found;
     j["threads"] = s.threads;
     if (s.threads > 1) j["expanded_by_thread"] = s.expanded_by_thread;
+    j["ranks"] = s.ranks;
+    if (s.ranks > 1) j["expanded_by_rank"] = s.expanded_by_rank;
     if (!std::isnan(s.first_plan_cost)) j["first_plan_cost"] = s.first_plan_cost;
     if (!std::isnan(s.first_plan_seconds)) j["first_plan_seconds"] = s.first_plan_seconds;
   }
@@ -151,6 +159,8 @@ int report_failure(std::ostream& err, const SearchResult& r, const SearchOptions
   switch (r.status) {
     case SearchStatus::TIME_LIMIT: err << "planner: time limit reached\n"; return EXIT_TIME_LIMIT;
     case SearchStatus::MEMORY_LIMIT: err << "planner: memory limit reached\n"; return EXIT_MEMORY_LIMIT;
+    // planner-mpi: a signal that reached another rank first.
+    case SearchStatus::INTERRUPTED: err << "planner: interrupted\n"; return EXIT_INTERRUPTED;
     case SearchStatus::INITIAL_STATE_INVALID:
       err << "planner: the initial state is invalid: " << r.initial_violation << '\n';
       if (r.initial_violation.rfind(core::to_string(core::Violation::EVENT_IN_INITIAL), 0) == 0) {
@@ -166,6 +176,8 @@ int report_failure(std::ostream& err, const SearchResult& r, const SearchOptions
 std::string search_name(const RunOptions& opt, const SearchOptions& so, const TaskFacts& facts) {
   if (opt.satisficing) return "greedy best-first";
   if (so.bound >= 0) return opt.optimal ? "weighted A* to the bound" : "anytime weighted A* with a proven bound";
+  if (so.distributed && facts.metric_nonnegative) return "HDA* (hash-distributed A*) on " + std::to_string(so.ranks) + " MPI ranks";
+  if (so.distributed) return "A* on every MPI rank alike (HDA* needs metric increments proven non-negative)";
   if (so.threads > 1 && facts.metric_nonnegative) return "HDA* (hash-distributed A*) on " + std::to_string(so.threads) + " threads";
   if (so.threads > 1) return "A* on one thread (HDA* needs metric increments proven non-negative)";
   return opt.optimal ? "A*" : "anytime (A*, greedy first plan if A* takes long)";

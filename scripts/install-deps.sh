@@ -3,7 +3,10 @@
 # Runs apt-get as root (directly, or through sudo when not root).
 set -euo pipefail
 
-packages=(build-essential cmake bison flex nlohmann-json3-dev libgtest-dev libcli11-dev libxxhash-dev librsvg2-bin jq)
+# libopenmpi-dev and openmpi-bin: planner-mpi and its tests (optional for the build,
+# which makes planner-mpi a stub that says MPI is missing without them).
+packages=(build-essential cmake bison flex nlohmann-json3-dev libgtest-dev libcli11-dev libxxhash-dev librsvg2-bin jq
+  libopenmpi-dev openmpi-bin)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -15,3 +15,9 @@ add_library(pddl_planner_search
 target_include_directories(pddl_planner_search PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${XXHASH_INCLUDE_DIR})
 find_package(Threads REQUIRED)
 target_link_libraries(pddl_planner_search PUBLIC pddl_planner_heuristics pddl_planner_analysis pddl_core_sim Threads::Threads)
+
+# The same search over MPI processes (mpi/), for planner-mpi: only when
+# CMake found MPI (the top-level CMakeLists.txt).
+if(MPI_CXX_FOUND)
+  add_subdirectory(mpi)
+endif()

@@ -24,6 +24,11 @@ SearchResult search(const core::Task& task, core::Simulator& sim, const TaskFact
   const bool bounded = options.bound >= 0.0 && options.mode != SearchMode::SATISFICING;
   // --threads: HDA*, which needs a heuristic for each thread and
   // non-negative increments (hda.h); else serial.
+  // planner-mpi: the same on MPI ranks (search/mpi/mpi_search.h); every
+  // rank decides alike, so where it does not apply each runs the serial search.
+  if (options.distributed && options.mode != SearchMode::SATISFICING && !bounded && facts.metric_nonnegative) {
+    return options.distributed(task, sim, facts, heuristic, options);
+  }
   if (options.threads > 1 && options.mode != SearchMode::SATISFICING && !bounded && options.make_heuristic &&
       facts.metric_nonnegative) {
     return hda_search(task, sim, facts, heuristic, options);

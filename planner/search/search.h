@@ -27,6 +27,8 @@ enum class SearchStatus : std::uint8_t {
   INTERRUPTED,  // SIGINT/SIGTERM (core/load/run_limits.h)
 };
 
+struct SearchResult;
+
 struct SearchOptions {
   SearchMode mode = SearchMode::OPTIMAL;
   double dt = 1.0;
@@ -50,6 +52,14 @@ struct SearchOptions {
   // the metric is not proven non-decreasing, the search is serial.
   int threads = 1;
   std::function<std::unique_ptr<Heuristic>()> make_heuristic;
+  // planner-mpi: the hash-distributed search over MPI ranks
+  // (search/mpi/mpi_search.h), which search() runs where it would run HDA*
+  // on threads; `ranks` is how many (for the messages). nullptr elsewhere:
+  // the planner itself never links MPI.
+  std::function<SearchResult(const core::Task&, core::Simulator&, const TaskFacts&, Heuristic&,
+                             const SearchOptions&)>
+      distributed;
+  int ranks = 1;
   // A goal that processes reach while the plan waits after its last step is
   // a plan (ENHSP's @PlanEND reading); the written plan then declares its
   // end in a comment (`; t: @PlanEND`) that `validate` reads. false
@@ -103,6 +113,8 @@ struct SearchStatistics {
   std::int64_t plans_found = 0;  // --bound: plans that improved on the last
   int threads = 1;               // HDA*: the counts above are summed over them
   std::vector<std::int64_t> expanded_by_thread;  // HDA*: how the work was shared
+  int ranks = 1;                                 // MPI: the counts above are summed over the ranks
+  std::vector<std::int64_t> expanded_by_rank;    // MPI: how the work was shared
   std::vector<std::pair<std::int64_t, std::string>> prune_reasons;
   // Time-shift dominance (time_shift.h): on, or why it is off.
   double omission_probability = 0.0;  // hash compaction's collision bound
