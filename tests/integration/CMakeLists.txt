@@ -42,3 +42,19 @@ pddl_add_test(integration_limits_test SOURCES limits_test.cc LIBS)
 add_dependencies(integration_limits_test planner validate rover_power)
 target_compile_definitions(integration_limits_test PRIVATE
   PLANNER_EXE="$<TARGET_FILE:planner>" VALIDATE_EXE="$<TARGET_FILE:validate>")
+
+# planner-mpi under mpirun (mpi_test.cc): registered with or without MPI, so
+# that a build without it shows the tests as skipped, with the reason.
+if(MPI_CXX_FOUND)
+  set(pddl_have_mpi 1)
+  set(pddl_mpirun "${MPIEXEC_EXECUTABLE}")
+else()
+  set(pddl_have_mpi 0)
+  set(pddl_mpirun "")
+endif()
+pddl_add_rover_test(integration_mpi_test SOURCES mpi_test.cc LIBS nlohmann_json::nlohmann_json)
+target_include_directories(integration_mpi_test PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(integration_mpi_test planner planner-mpi validate)
+target_compile_definitions(integration_mpi_test PRIVATE
+  PLANNER_EXE="$<TARGET_FILE:planner>" PLANNER_MPI_EXE="$<TARGET_FILE:planner-mpi>"
+  VALIDATE_EXE="$<TARGET_FILE:validate>" MPIRUN_EXE="${pddl_mpirun}" HAVE_MPI=${pddl_have_mpi})
