@@ -85,10 +85,17 @@ std::vector<std::string> mpirun(int ranks) {
           "-np", std::to_string(ranks), PLANNER_MPI_EXE};
 }
 
-void skip_without_mpi() {
-  if (!HAVE_MPI) GTEST_SKIP() << "this build has no MPI (CMake found none): planner-mpi was not built";
-  if (MPIRUN.empty() || !fs::exists(MPIRUN)) GTEST_SKIP() << "mpirun not found: apt-get install openmpi-bin";
+// Why these tests cannot run here, or "" (GTEST_SKIP must be in the test's
+// own body: it returns from the function it is in).
+std::string mpi_missing() {
+  if (!HAVE_MPI) return "this build has no MPI (CMake found none): planner-mpi was not built";
+  if (MPIRUN.empty() || !fs::exists(MPIRUN)) return "mpirun not found: apt-get install openmpi-bin";
+  return "";
 }
+#define SKIP_WITHOUT_MPI()                                        \
+  if (const std::string why = mpi_missing(); !why.empty()) {      \
+    GTEST_SKIP() << why;                                          \
+  }
 
 nlohmann::json read_json(const fs::path& p) {
   std::ifstream f(p);
@@ -130,7 +137,7 @@ Solved solve(std::vector<std::string> args, const std::string& domain, const std
 class Mpi : public ::testing::TestWithParam<Case> {};
 
 TEST_P(Mpi, TwoAndThreeRanksFindTheSerialOptimumAndAPlanThatValidates) {
-  skip_without_mpi();
+  SKIP_WITHOUT_MPI();
   const Case& c = GetParam();
   const fs::path domain = work_dir() / (std::string(c.name) + "-domain.pddl");
   const fs::path problem = work_dir() / (std::string(c.name) + "-problem.pddl");
@@ -155,7 +162,7 @@ const std::string ROVER_PROBLEM = ROOT + "/problems/rover-problem.pddl";
 constexpr double kRoverOptimum = 1345.675157;  // problems/known-answers.tsv (4,027 serial expansions)
 
 TEST(MpiRover, TwoAndThreeRanksFindTheKnownOptimumWithTheWorkSpread) {
-  skip_without_mpi();
+  SKIP_WITHOUT_MPI();
   const std::vector<std::string> extra = {"--external-path", ROVER_LIBRARY_DIR};
   for (int ranks : {2, 3}) {
     const std::string tag = "rover.np" + std::to_string(ranks);
@@ -168,7 +175,7 @@ TEST(MpiRover, TwoAndThreeRanksFindTheKnownOptimumWithTheWorkSpread) {
 }
 
 TEST(MpiRover, ATimeLimitStopsEveryRank) {
-  skip_without_mpi();
+  SKIP_WITHOUT_MPI();
   // rover-5m takes about 20 s of search serially: two seconds stop it.
   std::vector<std::string> args = mpirun(2);
   args.insert(args.end(), {ROVER_DOMAIN, ROOT + "/problems/rover-5m.pddl", "--optimal", "--time-limit", "2",
@@ -179,7 +186,7 @@ TEST(MpiRover, ATimeLimitStopsEveryRank) {
 }
 
 TEST(MpiRover, ABadInputIsExitThreeOnEveryRank) {
-  skip_without_mpi();
+  SKIP_WITHOUT_MPI();
   std::vector<std::string> args = mpirun(2);
   args.insert(args.end(), {ROVER_DOMAIN, ROOT + "/problems/no-such-problem.pddl"});
   const Child c = run(args);
