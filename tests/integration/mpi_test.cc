@@ -2,9 +2,9 @@
 // ranks, the small tasks of the search tests and the rover base problem
 // have the serial planner's optimal cost and exit code (the same rounds), a
 // plan called valid holds under `validate`, and the work is spread over the
-// ranks; a limit on a long
-// search stops every rank with the limit's exit code (no hang). Without
-// MPI in the build, or without mpirun, every test says so and is skipped.
+// ranks; a time limit on a long search, or a signal to one rank, stops
+// every rank with that limit's exit code (no hang). Without MPI in the
+// build, or without mpirun, every test says so and is skipped.
 #include <gtest/gtest.h>
 #include <fcntl.h>
 #include <signal.h>
@@ -48,8 +48,9 @@ struct RemoveWorkDir : ::testing::Environment {
 const ::testing::Environment* const kRemoveWorkDir = ::testing::AddGlobalTestEnvironment(new RemoveWorkDir);
 
 // Runs args with stdout to /dev/null and stderr kept; killed after 120 s
-// (a hang is a failure, not a stuck test).
-Child run(const std::vector<std::string>& args) {
+// (a hang is a failure, not a stuck test). `signal_one_rank`: SIGTERM to
+// one child of mpirun (a rank) after that many seconds.
+Child run(const std::vector<std::string>& args, double signal_one_rank = 0.0) {
   const fs::path err_path = work_dir() / ("stderr." + std::to_string(std::rand()));
   const auto start = std::chrono::steady_clock::now();
   pid_t pid = fork();
@@ -63,6 +64,13 @@ Child run(const std::vector<std::string>& args) {
     argv.push_back(nullptr);
     execv(argv[0], argv.data());
     _exit(127);
+  }
+  if (signal_one_rank > 0.0) {
+    std::this_thread::sleep_for(std::chrono::duration<double>(signal_one_rank));
+    std::ifstream children("/proc/" + std::to_string(pid) + "/task/" + std::to_string(pid) + "/children");
+    pid_t rank = 0, last = 0;
+    while (children >> rank) last = rank;
+    if (last > 0) kill(last, SIGTERM);
   }
   int status = 0;
   for (int waited = 0; waitpid(pid, &status, WNOHANG) == 0; ++waited) {
@@ -183,6 +191,17 @@ TEST(MpiRover, ATimeLimitStopsEveryRank) {
   const Child c = run(args);
   EXPECT_EQ(c.code, 5) << c.err;
   EXPECT_LT(c.seconds, 30.0) << c.err;
+}
+
+TEST(MpiRover, ASignalToOneRankEndsEveryRank) {
+  SKIP_WITHOUT_MPI();
+  std::vector<std::string> args = mpirun(2);
+  args.insert(args.end(), {ROVER_DOMAIN, ROOT + "/problems/rover-5m.pddl", "--optimal", "--external-path",
+                           ROVER_LIBRARY_DIR});
+  const Child c = run(args, 4.0);
+  EXPECT_EQ(c.code, 8) << c.err;  // the other rank hears STOP, then DONE: interrupted too
+  EXPECT_LT(c.seconds, 30.0) << c.err;
+  EXPECT_NE(c.err.find("interrupted"), std::string::npos) << c.err;
 }
 
 TEST(MpiRover, ABadInputIsExitThreeOnEveryRank) {
