@@ -22,6 +22,16 @@ std::vector<WrittenStep> schedule_for_val(const core::Task& task, const std::vec
     double search_end, written_end;
   };
   std::vector<Lagged> ends;
+  // An open (two-decision) start's END keeps the duration the search gave
+  // it: written at least that long after the written start, so a start an
+  // epsilon late ends an epsilon late instead of an epsilon short of its
+  // least duration [OpenEndKeepsDuration]. By durative index: the written
+  // start and the search's start instant of the running open instance.
+  struct OpenStart {
+    int index;
+    double written, instant;
+  };
+  std::vector<OpenStart> open_starts;
   double instant = -1.0;
   int k = 0;
   for (std::size_t i = 0; i < plan.size(); ++i) {
@@ -33,14 +43,23 @@ std::vector<WrittenStep> schedule_for_val(const core::Task& task, const std::vec
     double t = instant + k * epsilon;
     for (const Lagged& e : ends)
       if (e.search_end <= instant + 1e-9 && e.written_end + epsilon > t) t = e.written_end + epsilon;
+    const core::Snap& sn = plan[i].snap;
+    if (sn.kind == core::Snap::Kind::END) {
+      for (auto o = open_starts.begin(); o != open_starts.end(); ++o) {
+        if (o->index != sn.index) continue;
+        t = std::max(t, o->written + (instant - o->instant));
+        open_starts.erase(o);
+        break;
+      }
+    }
     // Never before an earlier step; after it unless both are one happening.
     if (i > 0) t = std::max(t, at[i - 1] + (one_happening && !new_instant ? 0.0 : epsilon));
     at[i] = printed(std::max(t, instant + k * epsilon));
     if (!one_happening) ++k;  // an END takes its place in the order too: steps after it follow it
-    const core::Snap& sn = plan[i].snap;
     if (sn.kind == core::Snap::Kind::START && !sn.open) {
       ends.push_back({instant + sn.duration, at[i] + sn.duration});
     }
+    if (sn.kind == core::Snap::Kind::START && sn.open) open_starts.push_back({sn.index, at[i], instant});
   }
   std::vector<WrittenStep> out;
   for (std::size_t i = 0; i < plan.size(); ++i) {

@@ -7,6 +7,7 @@
 #include "core/load/load.h"
 #include "planner/output/plan_writer.h"
 #include "tests/planner/planner_test_util.h"
+#include "tests/planner/timed_tasks.h"
 
 namespace pddl::planner {
 namespace {
@@ -117,6 +118,32 @@ TEST(PlanWriter, StepsAfterADurativeEndFollowItsWrittenEnd) {
             "0.000: (run p1 p2) [1.000]\n"
             "1.001: (run p2 p3) [1.000]\n"
             "2.002: (run p3 p4) [1.000]\n");
+  core::SimOptions so;
+  so.ordering = core::Ordering::VAL;
+  EXPECT_TRUE(fit_to_val(task, steps, so, 0.001, 0).valid());
+}
+
+// [OpenEndKeepsDuration] The heater heated twice for 2 s (a plan as cheap as
+// one heating for 4 s, found first by HDA* on some runs): the second start
+// is written an epsilon after the first end, and its end keeps the 2 s the
+// search gave it. Written end at 4.000 instead, the second heating lasted
+// 1.999 s, under its least duration, and the check rejected the plan.
+TEST(PlanWriter, AnOpenStartWrittenLateEndsLateKeepingItsDuration) {
+  core::Task task = testing::ground_or_fail(testing::kHeaterDomain, testing::kHeaterProblem);
+  ASSERT_EQ(task.durative_actions.size(), 1U);
+  ASSERT_EQ(task.actions.size(), 1U);
+  const core::Snap heat = core::Snap::start_open(core::DurativeId(0));
+  const core::Snap cool = core::Snap::end(core::DurativeId(0));
+  const core::Snap seal = core::Snap::action(core::ActionId(0));
+  std::vector<PlanStep> plan = {{0.0, heat, false}, {2.0, cool, false}, {2.0, heat, false},
+                                {4.0, cool, false}, {4.0, seal, false}};
+  std::vector<WrittenStep> steps = schedule_for_val(task, plan, 0.001);
+  std::ostringstream out;
+  write_plan(out, steps, time_decimals(0.001));
+  EXPECT_EQ(out.str(),
+            "0.000: (heat) [2.000]\n"
+            "2.001: (heat) [2.000]\n"
+            "4.002: (seal)\n");
   core::SimOptions so;
   so.ordering = core::Ordering::VAL;
   EXPECT_TRUE(fit_to_val(task, steps, so, 0.001, 0).valid());
