@@ -7,8 +7,10 @@
 
 namespace pddl::planner {
 
-std::vector<WrittenStep> schedule_for_val(const core::Task& task, const std::vector<PlanStep>& plan,
-                                          double epsilon, bool one_happening) {
+namespace {
+
+// The time each step is written at (see schedule_for_val).
+std::vector<double> written_times(const std::vector<PlanStep>& plan, double epsilon, bool one_happening) {
   // Times are kept exactly as they will be printed, so that the plan the
   // planner checks is the plan a reader of its output gets.
   auto printed = [epsilon](double t) { return core::printed_time(t, epsilon); };
@@ -61,6 +63,15 @@ std::vector<WrittenStep> schedule_for_val(const core::Task& task, const std::vec
     }
     if (sn.kind == core::Snap::Kind::START && sn.open) open_starts.push_back({sn.index, at[i], instant});
   }
+  return at;
+}
+
+}  // namespace
+
+std::vector<WrittenStep> schedule_for_val(const core::Task& task, const std::vector<PlanStep>& plan,
+                                          double epsilon, bool one_happening) {
+  auto printed = [epsilon](double t) { return core::printed_time(t, epsilon); };
+  const std::vector<double> at = written_times(plan, epsilon, one_happening);
   std::vector<WrittenStep> out;
   for (std::size_t i = 0; i < plan.size(); ++i) {
     const PlanStep& p = plan[i];
