@@ -125,9 +125,14 @@ Interval nary(const core::Instr& in, std::span<const Entry> args, const Interval
 Interval evaluate_interval(const core::NumExpr& e, const IntervalContext& ctx,
                            IntervalScratch& scratch) {
   using core::Op;
+  const auto& code = e.code;
+  if (code.size() == 1 && (code[0].op == Op::CONST || code[0].op == Op::VAR)) {  // most operands: no stack
+    const Interval v = code[0].op == Op::CONST ? Interval::point(code[0].value)
+                                               : ctx.values[static_cast<std::size_t>(code[0].index)];
+    return std::isnan(v.lo) || std::isnan(v.hi) ? Interval::everything() : v;
+  }
   auto& st = scratch.stack;
   st.clear();
-  const auto& code = e.code;
   for (std::size_t pc = 0; pc < code.size(); ++pc) {
     const core::Instr& in = code[pc];
     switch (in.op) {

@@ -8,6 +8,7 @@ add_library(pddl_planner_heuristics
   kinematic_bound.cc
   time_relaxation.cc
   time_relaxation_layers.cc
+  time_relaxation_reads.cc
   kinematic_time.cc
 )
 target_include_directories(pddl_planner_heuristics PUBLIC ${PROJECT_SOURCE_DIR})

@@ -84,6 +84,7 @@ TimeRelaxationHeuristic::TimeRelaxationHeuristic(const core::Task& task, const T
   for (std::size_t p = 0; p < task.processes.size(); ++p)
     surely_active_.push_back(task.processes[p].precondition.kind == Condition::Kind::TRUE);
   needed_ = needed_fluents(task);
+  index_readers();
   if (facts.progress) {
     mode_group_ = facts.progress->mode_group;
     progress_.emplace(task, facts, options.dt);
@@ -141,10 +142,14 @@ bool TimeRelaxationHeuristic::possible(const Condition& c) {
 void TimeRelaxationHeuristic::apply(const core::EffectSet& es, bool& changed, bool once) {
   if (!possible(es.condition)) return;
   for (core::AtomId a : es.adds) {
-    if (!can_true_[a.index()]) can_true_[a.index()] = changed = true;
+    if (can_true_[a.index()]) continue;
+    can_true_[a.index()] = changed = true;
+    touched_atom(a.index());
   }
   for (core::AtomId a : es.dels) {
-    if (!can_false_[a.index()]) can_false_[a.index()] = changed = true;
+    if (can_false_[a.index()]) continue;
+    can_false_[a.index()] = changed = true;
+    touched_atom(a.index());
   }
   IntervalContext ctx{box_, Interval::everything(), Interval::everything(), &task_.externals};
   for (const core::NumericEffect& ne : es.numeric) {
@@ -179,6 +184,7 @@ void TimeRelaxationHeuristic::apply(const core::EffectSet& es, bool& changed, bo
     if (!(b == box_[x])) {
       box_[x] = b;
       changed = true;
+      touched_var(x);
     }
   }
 }
@@ -212,21 +218,30 @@ void TimeRelaxationHeuristic::closure(double time) {
     apply(task_.timed_effects[next_timed_].effect, changed);
     ++next_timed_;
   }
+  // [IncrementalClosure] (time_relaxation_reads.cc): an operator is examined
+  // only when something it reads changed since it was last examined.
+  mark_changes();
+  const std::size_t n_actions = task_.actions.size(), n_events = task_.events.size();
+  auto take = [&](std::size_t op) {
+    if (!dirty_[op]) return false;
+    dirty_[op] = 0;
+    return true;
+  };
   std::vector<Interval> before;
   for (int round = 0; round < kMaxClosureRounds; ++round) {
     changed = false;
     if (round == kMaxClosureRounds - 1) before = box_;
-    for (std::size_t a = 0; a < task_.actions.size(); ++a) {
-      if (!possible(task_.actions[a].precondition)) continue;
+    for (std::size_t a = 0; a < n_actions; ++a) {
+      if (!take(a) || !possible(task_.actions[a].precondition)) continue;
       apply_all(task_.actions[a].effects, changed, once_actions_[a], used_actions_, a);
     }
-    for (std::size_t e = 0; e < task_.events.size(); ++e) {
-      if (!possible(task_.events[e].precondition)) continue;
+    for (std::size_t e = 0; e < n_events; ++e) {
+      if (!take(n_actions + e) || !possible(task_.events[e].precondition)) continue;
       apply_all(task_.events[e].effects, changed, once_events_[e], used_events_, e);
     }
     for (std::size_t d = 0; d < task_.durative_actions.size(); ++d) {
       const core::DurativeAction& da = task_.durative_actions[d];
-      if (possible(da.at_start)) {
+      if (take(n_actions + n_events + d) && possible(da.at_start)) {
         if (!started_[d]) {
           started_[d] = changed = true;
           earliest_end_[d] = std::min(earliest_end_[d], time + least_duration(da));

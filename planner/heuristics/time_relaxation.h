@@ -44,6 +44,7 @@
 // relaxation cannot reach before the horizon is a proven dead end.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -94,6 +95,21 @@ class TimeRelaxationHeuristic final : public Heuristic {
   void set_clocks(double time, double width);
   void rates(std::vector<Interval>& out);
   double metric_rate_lower_bound();
+  // [IncrementalClosure] (time_relaxation_reads.cc). Operator ids: actions,
+  // then events, then durative starts.
+  void index_readers();
+  void mark_all_dirty();
+  // Marks the readers of every fluent and atom changed since last seen.
+  void mark_changes();
+  void touched_var(std::size_t x) {
+    seen_box_[x] = box_[x];
+    for (std::uint32_t op : readers_of_var_[x]) dirty_[op] = 1;
+  }
+  void touched_atom(std::size_t a) {
+    seen_true_[a] = can_true_[a];
+    seen_false_[a] = can_false_[a];
+    for (std::uint32_t op : readers_of_atom_[a]) dirty_[op] = 1;
+  }
 
   const core::Task& task_;
   HeuristicOptions options_;
@@ -119,6 +135,10 @@ class TimeRelaxationHeuristic final : public Heuristic {
   std::vector<Interval> rate_;
   std::vector<Interval> enclosure_;
   IntervalScratch scratch_;
+  std::vector<std::vector<std::uint32_t>> readers_of_var_, readers_of_atom_;  // operator ids
+  std::vector<char> dirty_;  // by operator id: to be examined
+  std::vector<Interval> seen_box_;  // the box and flags as the operators last saw them
+  std::vector<bool> seen_true_, seen_false_;
   // The progress bound (progress_bound.h); the estimate is the larger of the two.
   std::optional<ProgressBound> progress_;
   // Total time: the kinematic time bound (kinematic_time.h), also the larger.

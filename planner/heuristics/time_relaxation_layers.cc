@@ -41,6 +41,7 @@ void TimeRelaxationHeuristic::init(const core::State& s) {
   used_events_.assign(task_.events.size(), false);
   used_starts_.assign(task_.durative_actions.size(), false);
   next_timed_ = s.next_timed_effect;
+  mark_all_dirty();
 }
 
 TimeRelaxationHeuristic::Discrete TimeRelaxationHeuristic::discrete() const {
@@ -132,6 +133,7 @@ double TimeRelaxationHeuristic::estimate(const core::State& s) {
       }
       restore(before);
       box_ = box_before;
+      mark_all_dirty();
       jump = 2;
     }
     h += layer(t, dt);
