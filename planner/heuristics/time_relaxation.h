@@ -90,7 +90,8 @@ class TimeRelaxationHeuristic final : public Heuristic {
   // The earliest absolute time after t when a timed effect or a durative
   // end becomes due in the relaxation (+inf: none).
   double next_due(double t) const;
-  Discrete discrete() const;
+  void save_discrete(Discrete& out) const;
+  bool discrete_unchanged(const Discrete& d) const;
   void restore(const Discrete& d);
   void set_clocks(double time, double width);
   void rates(std::vector<Interval>& out);
@@ -134,6 +135,8 @@ class TimeRelaxationHeuristic final : public Heuristic {
   std::vector<double> clock_origin_;  // value of each clock-like fluent at time 0
   std::vector<Interval> rate_;
   std::vector<Interval> enclosure_;
+  std::vector<Interval> layer_start_, jump_box_;  // reused buffers of layer() and a layer jump
+  Discrete jump_discrete_;
   IntervalScratch scratch_;
   std::vector<std::vector<std::uint32_t>> readers_of_var_, readers_of_atom_;  // operator ids
   std::vector<char> dirty_;  // by operator id: to be examined

@@ -44,8 +44,22 @@ void TimeRelaxationHeuristic::init(const core::State& s) {
   mark_all_dirty();
 }
 
-TimeRelaxationHeuristic::Discrete TimeRelaxationHeuristic::discrete() const {
-  return {can_true_, can_false_, started_, used_actions_, used_events_, used_starts_, earliest_end_, next_timed_};
+// Into `out`, whose buffers are reused (no allocation per layer jump).
+void TimeRelaxationHeuristic::save_discrete(Discrete& out) const {
+  out.can_true = can_true_;
+  out.can_false = can_false_;
+  out.started = started_;
+  out.used_actions = used_actions_;
+  out.used_events = used_events_;
+  out.used_starts = used_starts_;
+  out.earliest_end = earliest_end_;
+  out.next_timed = next_timed_;
+}
+
+bool TimeRelaxationHeuristic::discrete_unchanged(const Discrete& d) const {
+  return d.can_true == can_true_ && d.can_false == can_false_ && d.started == started_ &&
+         d.used_actions == used_actions_ && d.used_events == used_events_ && d.used_starts == used_starts_ &&
+         d.earliest_end == earliest_end_ && d.next_timed == next_timed_;
 }
 
 void TimeRelaxationHeuristic::restore(const Discrete& d) {
@@ -71,7 +85,8 @@ double TimeRelaxationHeuristic::next_due(double t) const {
 double TimeRelaxationHeuristic::layer(double t, double width) {
   const std::size_t n = box_.size();
   // The box that holds every state during [t, t + width].
-  std::vector<Interval> start = box_;
+  std::vector<Interval>& start = layer_start_;
+  start = box_;
   for (int round = 0; round < kMaxEnclosureRounds; ++round) {
     rates(rate_);
     enclosure_ = start;
@@ -122,17 +137,17 @@ double TimeRelaxationHeuristic::estimate(const core::State& s) {
     int k = std::min(jump, static_cast<int>(std::floor((options_.horizon - t) / dt + 1e-9)));
     if (std::isfinite(due)) k = std::min(k, static_cast<int>(std::floor((due - t) / dt + 1e-9)));
     if (k >= 2 && options_.layer_jumps) {
-      const Discrete before = discrete();
-      const std::vector<Interval> box_before = box_;
+      save_discrete(jump_discrete_);
+      jump_box_ = box_;
       const double cost = layer(t, k * dt);
-      if (discrete() == before && !possible(task_.goal)) {
+      if (discrete_unchanged(jump_discrete_) && !possible(task_.goal)) {
         h += cost;
         t += k * dt;
         jump = std::min(2 * jump, kMaxJumpLayers);
         continue;
       }
-      restore(before);
-      box_ = box_before;
+      restore(jump_discrete_);
+      box_ = jump_box_;
       mark_all_dirty();
       jump = 2;
     }
