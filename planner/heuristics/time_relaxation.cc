@@ -275,15 +275,25 @@ void TimeRelaxationHeuristic::set_clocks(double time, double width) {
 void TimeRelaxationHeuristic::rates(std::vector<Interval>& out) {
   out.assign(box_.size(), Interval::point(0.0));
   IntervalContext ctx{box_, Interval::everything(), Interval::everything(), &task_.externals};
+  mark_changes();  // [IncrementalClosure]: a process's rates are re-evaluated when its inputs changed
   for (std::size_t p = 0; p < task_.processes.size(); ++p) {
     const core::Process& proc = task_.processes[p];
-    bool sure = surely_active_[p];
-    if (!sure && !possible(proc.precondition)) continue;
-    for (const auto& r : proc.rates) {
-      if (!needed_[r.var.index()]) continue;
-      Interval v = evaluate_interval(r.rate, ctx, scratch_);
-      if (!sure) v = hull(v, Interval::point(0.0));
-      Interval& o = out[r.var.index()];
+    Interval* cached = proc_rates_.data() + proc_rate_begin_[p];
+    if (dirty_[first_process_op_ + p]) {
+      dirty_[first_process_op_ + p] = 0;
+      const bool sure = surely_active_[p];
+      proc_on_[p] = sure || possible(proc.precondition);
+      for (std::size_t k = 0; proc_on_[p] && k < proc.rates.size(); ++k) {
+        if (!needed_[proc.rates[k].var.index()]) continue;
+        Interval v = evaluate_interval(proc.rates[k].rate, ctx, scratch_);
+        cached[k] = sure ? v : hull(v, Interval::point(0.0));
+      }
+    }
+    if (!proc_on_[p]) continue;
+    for (std::size_t k = 0; k < proc.rates.size(); ++k) {
+      if (!needed_[proc.rates[k].var.index()]) continue;
+      const Interval& v = cached[k];
+      Interval& o = out[proc.rates[k].var.index()];
       o = {o.lo + v.lo, o.hi + v.hi};
     }
   }

@@ -26,6 +26,9 @@
 // it is kept only when, over that larger box, no new atom, start, one-shot or
 // the goal becomes possible and no timed effect or earliest end falls inside,
 // so the first layer at which the goal can hold is never skipped.
+// [IncrementalClosure] A closure round re-examines only the operators whose
+// inputs changed since they were last examined (time_relaxation_reads.cc);
+// that changes the cost of an estimate, not its value.
 //
 // Every real trajectory stays inside the relaxed one, so the first boundary
 // at which the goal can hold bounds the time a plan still needs from below.
@@ -97,7 +100,7 @@ class TimeRelaxationHeuristic final : public Heuristic {
   void rates(std::vector<Interval>& out);
   double metric_rate_lower_bound();
   // [IncrementalClosure] (time_relaxation_reads.cc). Operator ids: actions,
-  // then events, then durative starts.
+  // then events, then durative starts, then processes (for rates()).
   void index_readers();
   void mark_all_dirty();
   // Marks the readers of every fluent and atom changed since last seen.
@@ -142,6 +145,10 @@ class TimeRelaxationHeuristic final : public Heuristic {
   std::vector<char> dirty_;  // by operator id: to be examined
   std::vector<Interval> seen_box_;  // the box and flags as the operators last saw them
   std::vector<bool> seen_true_, seen_false_;
+  std::uint32_t first_process_op_ = 0;  // operator id of process 0
+  std::vector<char> proc_on_;  // by ProcessId: can be active over the box, as last evaluated
+  std::vector<std::size_t> proc_rate_begin_;  // by ProcessId: first of its rates in proc_rates_
+  std::vector<Interval> proc_rates_;  // the rates as last evaluated (hulled with 0 unless sure)
   // The progress bound (progress_bound.h); the estimate is the larger of the two.
   std::optional<ProgressBound> progress_;
   // Total time: the kinematic time bound (kinematic_time.h), also the larger.

@@ -12,6 +12,9 @@
 // inputs changed since it was last examined would change nothing now: it was
 // impossible then and still is, or it applied then, and applying it again to
 // the same inputs gives what it gave. Skipping it gives the same closure.
+// Processes are indexed the same way: rates() re-evaluates the rates of a
+// process only when its precondition or its rates read something that
+// changed.
 #include <algorithm>
 
 #include "planner/heuristics/time_relaxation.h"
@@ -85,6 +88,18 @@ void TimeRelaxationHeuristic::index_readers() {
     for (const auto& c : d.duration) r.expr(c.bound);
     add_readers(readers_of_var_, readers_of_atom_, r, op++);
   }
+  first_process_op_ = op;
+  proc_rate_begin_.clear();
+  for (const auto& p : task_.processes) {  // rates() caches each process's contribution
+    Reads r;
+    r.cond(p.precondition);
+    for (const auto& c : p.rates) r.expr(c.rate);
+    add_readers(readers_of_var_, readers_of_atom_, r, op++);
+    proc_rate_begin_.push_back(proc_rates_.size());
+    proc_rates_.resize(proc_rates_.size() + p.rates.size());
+  }
+  proc_rate_begin_.push_back(proc_rates_.size());
+  proc_on_.assign(task_.processes.size(), 0);
   dirty_.assign(op, 1);
 }
 
