@@ -26,6 +26,9 @@
 // it is kept only when, over that larger box, no new atom, start, one-shot or
 // the goal becomes possible and no timed effect or earliest end falls inside,
 // so the first layer at which the goal can hold is never skipped.
+// [IncrementalClosure] A closure round re-examines only the operators whose
+// inputs changed since they were last examined (time_relaxation_reads.cc);
+// that changes the cost of an estimate, not its value.
 //
 // Every real trajectory stays inside the relaxed one, so the first boundary
 // at which the goal can hold bounds the time a plan still needs from below.
@@ -44,6 +47,7 @@
 // relaxation cannot reach before the horizon is a proven dead end.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -89,11 +93,27 @@ class TimeRelaxationHeuristic final : public Heuristic {
   // The earliest absolute time after t when a timed effect or a durative
   // end becomes due in the relaxation (+inf: none).
   double next_due(double t) const;
-  Discrete discrete() const;
+  void save_discrete(Discrete& out) const;
+  bool discrete_unchanged(const Discrete& d) const;
   void restore(const Discrete& d);
   void set_clocks(double time, double width);
   void rates(std::vector<Interval>& out);
   double metric_rate_lower_bound();
+  // [IncrementalClosure] (time_relaxation_reads.cc). Operator ids: actions,
+  // then events, then durative starts, then processes (for rates()).
+  void index_readers();
+  void mark_all_dirty();
+  // Marks the readers of every fluent and atom changed since last seen.
+  void mark_changes();
+  void touched_var(std::size_t x) {
+    seen_box_[x] = box_[x];
+    for (std::uint32_t op : readers_of_var_[x]) dirty_[op] = 1;
+  }
+  void touched_atom(std::size_t a) {
+    seen_true_[a] = can_true_[a];
+    seen_false_[a] = can_false_[a];
+    for (std::uint32_t op : readers_of_atom_[a]) dirty_[op] = 1;
+  }
 
   const core::Task& task_;
   HeuristicOptions options_;
@@ -118,7 +138,17 @@ class TimeRelaxationHeuristic final : public Heuristic {
   std::vector<double> clock_origin_;  // value of each clock-like fluent at time 0
   std::vector<Interval> rate_;
   std::vector<Interval> enclosure_;
+  std::vector<Interval> layer_start_, jump_box_;  // reused buffers of layer() and a layer jump
+  Discrete jump_discrete_;
   IntervalScratch scratch_;
+  std::vector<std::vector<std::uint32_t>> readers_of_var_, readers_of_atom_;  // operator ids
+  std::vector<char> dirty_;  // by operator id: to be examined
+  std::vector<Interval> seen_box_;  // the box and flags as the operators last saw them
+  std::vector<bool> seen_true_, seen_false_;
+  std::uint32_t first_process_op_ = 0;  // operator id of process 0
+  std::vector<char> proc_on_;  // by ProcessId: can be active over the box, as last evaluated
+  std::vector<std::size_t> proc_rate_begin_;  // by ProcessId: first of its rates in proc_rates_
+  std::vector<Interval> proc_rates_;  // the rates as last evaluated (hulled with 0 unless sure)
   // The progress bound (progress_bound.h); the estimate is the larger of the two.
   std::optional<ProgressBound> progress_;
   // Total time: the kinematic time bound (kinematic_time.h), also the larger.
