@@ -215,6 +215,44 @@ double KinematicBound::speed_cap(double v0, double a0) const {
   return std::floor(chain_.v_max / dv + kEps) * dv;
 }
 
+double KinematicBound::least_stop(const core::State& s) const {
+  const double v0 = s.values[chain_.speed.index()], a0 = s.values[chain_.accel.index()];
+  if (!(v0 > 0) || chain_.instant_stop) return 0.0;
+  if (chain_.jerk_exact)
+    for (AtomId m : chain_.jerk_modes)
+      if (s.atoms[m.index()]) {
+        const double d = braking_endings(v0, a0).front().second;
+        return std::max(0.0, (d - 2e-9) * (1.0 - 2e-9));  // the exact stop, rounded down
+      }
+  bool held = true;
+  double phase = 0.0;
+  if (chain_.has_token) {
+    held = s.atoms[chain_.token.index()];
+    phase = std::max(0.0, (s.values[chain_.tick.index()] - s.values[chain_.clock.index()]) / chain_.clock_rate);
+  }
+  // Integrated with the acceleration at each step's right end (it only
+  // falls) and the distance at its lower speed, so the result is low.
+  const double h = dt_ / 64.0, base = std::min(a0, 0.0);
+  double vel = v0, x = 0.0, t = 0.0;
+  for (int i = 0; i < 1 << 16; ++i) {
+    t += h;
+    double accel = chain_.a_lo;
+    if (std::isfinite(chain_.step_down)) {
+      double n = std::floor(t / dt_ + kEps) + 1.0;
+      if (chain_.has_token) {
+        double tokens = held ? 1.0 : 0.0;
+        if (t + kEps >= phase) tokens += std::floor((t - phase) * chain_.clock_rate / chain_.period + kEps) + 1.0;
+        n = std::min(n, tokens);
+      }
+      accel = std::max(chain_.a_lo, base - chain_.step_down * n - chain_.jerk * t);
+    }
+    vel += accel * h;
+    if (vel <= 0.0) break;
+    x += vel * h;
+  }
+  return x * (1.0 - 1e-9);
+}
+
 double KinematicBound::current_time(const core::State& s, double length) {
   if (!(length > 0)) return 0.0;
   const std::vector<double>& now = current_table(s);

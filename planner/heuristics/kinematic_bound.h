@@ -51,6 +51,13 @@ class KinematicBound {
 
   // Least time for the current stretch from s to come to rest having made
   // `length` of progress (+inf: impossible).
+  // A lower bound on the progress the current stretch makes before it comes
+  // to rest, however it brakes ([StopDistance]): a falls no faster than by
+  // one command step per instant (per token) plus `jerk` per second, from
+  // min(a0, 0), and never below a_lo; 0 where v can be stopped at once.
+  double least_stop(const core::State& s) const;
+  // The search's step: the decision instants are its multiples.
+  double step() const { return dt_; }
   double current_time(const core::State& s, double length);
   // The table behind it: entry j bounds the time to cover j * grid().
   const std::vector<double>& current_times(const core::State& s) { return current_table(s); }

@@ -38,6 +38,11 @@ StretchSchedule::StretchSchedule(SliceRates rates, KinematicBound& kinematics, d
   stretch_cells_ = cells + 1;
   progress_cells_ = static_cast<std::size_t>(std::ceil(max_progress / cell_)) + 2;
   max_resets_ = static_cast<std::size_t>(std::max(0, max_resets));
+  monotone_ = true;
+  for (std::size_t i = 0; i < n; ++i) {
+    monotone_ = monotone_ && rates_.kappa[i] >= 0.0;
+    for (std::size_t j = 0; j < kRateLines; ++j) monotone_ = monotone_ && rates_.alpha[j][i] >= 0.0 && rates_.gamma[j][i] >= 0.0;
+  }
   dwell_prefix_.assign(n + 1, 0.0);
   for (auto& a : alpha_prefix_) a.assign(n + 1, 0.0);
   for (std::size_t i = 0; i < n; ++i) {
@@ -50,7 +55,7 @@ StretchSchedule::StretchSchedule(SliceRates rates, KinematicBound& kinematics, d
   cost_.assign(n * stretch_cells_, kInf);
   std::vector<double> row;
   for (std::size_t s = 0; s < n; ++s) {
-    stretch_costs(s, rest_env_, rest_time_, stretch_cells_, row, cell_);
+    stretch_costs(s, rest_env_, rest_time_, stretch_cells_, row, cell_, static_cast<double>(s) * w);
     std::copy(row.begin(), row.end(), cost_.begin() + static_cast<std::ptrdiff_t>(s * stretch_cells_));
   }
 
@@ -118,15 +123,27 @@ double StretchSchedule::dwell_cost(std::size_t start, double seconds) const {
   return dwell_prefix_[end] - dwell_prefix_[start];
 }
 
+double StretchSchedule::line_time(std::size_t j, double t0, double t1) const {
+  const double w = rates_.width;
+  auto at = [&](double t) {
+    const double q = std::clamp(t / w, 0.0, static_cast<double>(slices()));
+    const std::size_t k = std::min(static_cast<std::size_t>(std::floor(q)), slices() - 1);
+    return alpha_prefix_[j][k] + rates_.alpha[j][k] * (q - static_cast<double>(k)) * w;
+  };
+  return t1 > t0 ? at(t1) - at(t0) : 0.0;
+}
+
 void StretchSchedule::stretch_costs(std::size_t start, const std::vector<double>& env, const std::vector<double>& times,
-                                    std::size_t cells, std::vector<double>& out, double spacing) const {
+                                    std::size_t cells, std::vector<double>& out, double spacing, double from,
+                                    double until) const {
   const std::size_t n = slices();
   out.assign(cells, kInf);
   if (cells == 0) return;
   out[0] = 0.0;
   // Walk the envelope once; lengths i * cell_ in increasing order.
   double by_kappa = 0.0, before = 0.0;  // sums over the slices before m
-  std::array<double, kRateLines> by_gamma{};
+  std::array<double, kRateLines> by_gamma{}, before_from{};
+  for (std::size_t j = 0; j < kRateLines && monotone_; ++j) before_from[j] = line_time(j, 0.0, from);
   std::size_t m = 0;
   for (std::size_t i = 1; i < cells; ++i) {
     const double length = static_cast<double>(i) * spacing;
@@ -143,8 +160,14 @@ void StretchSchedule::stretch_costs(std::size_t start, const std::vector<double>
     double best = by_kappa + rates_.kappa[start + m] * part;
     const std::size_t end = start + static_cast<std::size_t>(std::floor(times[i] / rates_.width));
     if (end > n) return;
-    for (std::size_t j = 0; j < kRateLines; ++j)
-      best = std::max(best, alpha_prefix_[j][end] - alpha_prefix_[j][start] + by_gamma[j] + rates_.gamma[j][start + m] * part);
+    // [ExactLineTime] with non-negative intercepts the pro rata sum over
+    // the stretch's own seconds is no more than its cost; otherwise whole
+    // slices from the start, as before.
+    const double to = std::max(from + times[i], until);
+    for (std::size_t j = 0; j < kRateLines; ++j) {
+      const double time_part = monotone_ ? line_time(j, 0.0, to) - before_from[j] : alpha_prefix_[j][end] - alpha_prefix_[j][start];
+      best = std::max(best, time_part + by_gamma[j] + rates_.gamma[j][start + m] * part);
+    }
     out[i] = best;
   }
 }
@@ -192,7 +215,16 @@ double StretchSchedule::estimate(const core::State& s, double now, double progre
       times_[p] = table[std::min(j, table.size() - 1)];
     }
   }
-  stretch_costs(here, env, times_, picks, costs_, cell_ * kCurrentStep);
+  stretch_costs(here, env, times_, picks, costs_, cell_ * kCurrentStep, now);
+  // [StopDistance] the current stretch travels at least the least stopping
+  // distance, whatever progress it is counted for; a longer stretch costs
+  // no less (monotone_), so each candidate costs at least that one.
+  const double stop = monotone_ ? kinematics_.least_stop(s) : 0.0;
+  if (stop > 0.0 && picks > 0) {
+    const std::vector<double> ends{0.0, times_[0]};
+    stretch_costs(here, env, ends, 2, stop_, stop, now);
+    for (std::size_t p = 0; p < picks; ++p) costs_[p] = std::max(costs_[p], stop_[1]);
+  }
   double least = kInf;
   for (std::size_t p = 0; p < picks; ++p) {
     const std::size_t i = p * kCurrentStep;
@@ -207,8 +239,13 @@ double StretchSchedule::estimate(const core::State& s, double now, double progre
     const double t = kinematics_.current_time(s, progress);
     double c = kInf;
     if (std::isfinite(t)) {
+      // [GoalOnADecisionInstant] the goal's achiever is an action, so when
+      // this stretch is the last it lasts to the first decision instant at
+      // or after its earliest rest.
+      const double dt = kinematics_.step();
+      const double until = k == 0 && dt > 0 ? std::ceil((now + t) / dt - 1e-9) * dt : 0.0;
       const std::vector<double> ends{0.0, t};
-      stretch_costs(here, env, ends, 2, costs_, progress);  // lengths 0 and the progress
+      stretch_costs(here, env, ends, 2, costs_, std::max(progress, stop), now, until);  // lengths 0 and the progress
       c = costs_[1];
     }
     if (std::isfinite(c)) least = std::min(least, c + later(k, here + static_cast<std::size_t>(std::floor(t / w)), 0));

@@ -65,8 +65,14 @@ class StretchSchedule {
   // `env` (entry m: progress by the end of slice start + m), for every length
   // i * spacing, i < cells, lasting at least times[i] seconds; +inf past the
   // deadline.
+  // The lines' time terms are taken over [from, max(from + times[i],
+  // until)] exactly (from >= start's slice start is the stretch's earliest
+  // start; until, an instant it must last to).
   void stretch_costs(std::size_t start, const std::vector<double>& env, const std::vector<double>& times,
-                     std::size_t cells, std::vector<double>& out, double spacing) const;
+                     std::size_t cells, std::vector<double>& out, double spacing, double from,
+                     double until = 0.0) const;
+  // Sum of line j's intercept over [t0, t1] seconds, slices taken pro rata.
+  double line_time(std::size_t j, double t0, double t1) const;
   double dwell_cost(std::size_t start, double seconds) const;
   // A stretch from rest starting at slice go covering r cells, then at least
   // j - 1 more pairs (at least one more while progress is left). Reads rows
@@ -79,12 +85,13 @@ class StretchSchedule {
   KinematicBound& kinematics_;
   double gain_, dwell_;
   double cell_ = 0.0;               // progress cell
+  bool monotone_ = false;           // kappa, alpha, gamma >= 0: longer, later stretches cost no less
   std::size_t stretch_cells_ = 0;   // cells of one stretch (to the gain)
   std::size_t progress_cells_ = 0;  // cells of the largest progress
   std::size_t max_resets_ = 0;
   std::vector<double> dwell_prefix_;                              // per slice boundary: sum of rate * width
   std::array<std::vector<double>, kRateLines> alpha_prefix_;      // the same per line
-  std::vector<double> times_, costs_;                             // scratch of estimate()
+  std::vector<double> times_, costs_, stop_;                      // scratch of estimate()
   std::vector<double> rest_time_;                    // per cell: T from rest
   std::vector<std::size_t> lag_of_;                  // per cell: slices of rest_time_
   std::vector<double> rest_env_;                     // progress envelope from rest, per slice

@@ -4,6 +4,7 @@
 // full speed from the first instant would.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iterator>
@@ -159,6 +160,40 @@ TEST(KinematicBound, RestToRestTimeBoundsEveryCommandSequence) {
   EXPECT_GT(stretches, 1000);
   // Tight somewhere: some sequence is within a second of the bound.
   EXPECT_LT(slack, 1.0);
+}
+
+// From every moving lattice point (v a multiple of 1.5, a of 1.5), no
+// command sequence comes to rest in less than the least stopping distance.
+TEST(KinematicBound, NoCommandSequenceStopsShorterThanTheLeastStoppingDistance) {
+  core::Task task = load_rover("rover-problem.pddl");
+  KinematicBound bound = rover_bound(task);
+  core::State s;
+  s.values = task.initial_values;
+  s.atoms.assign(task.atom_names.size(), false);
+  auto atom = [&](const char* n) {
+    return static_cast<std::size_t>(std::find(task.atom_names.begin(), task.atom_names.end(), n) - task.atom_names.begin());
+  };
+  s.atoms[atom("running")] = true;
+  s.atoms[atom("ready")] = true;
+  const std::size_t v_at = var(task, "v").index(), a_at = var(task, "a").index();
+  int checked = 0;
+  double tightest = 0.0;
+  for (int vi = 1; vi <= 6; ++vi)
+    for (int ai = -3; ai <= 3; ++ai) {
+      const double v = 1.5 * vi, a = 1.5 * ai;
+      if (v + a > 10.0) continue;
+      s.values[v_at] = v;
+      s.values[a_at] = a;
+      const double lb = bound.least_stop(s);
+      double least = 1e9;
+      enumerate_stretches(v, a, 0.0, 0.0, 9, [&](double length, double) { least = std::min(least, length); });
+      if (least >= 1e9) continue;
+      ++checked;
+      EXPECT_LE(lb, least + 1e-9) << "v " << v << " a " << a;
+      tightest = std::max(tightest, lb / least);
+    }
+  EXPECT_GT(checked, 20);
+  EXPECT_GT(tightest, 0.8);  // and close somewhere
 }
 
 TEST(KinematicBound, TheRoversStretchesTakeLongerThanFullSpeedWould) {

@@ -16,6 +16,7 @@ struct Checked {
   double h0 = 0.0;
   double cost = 0.0;
   int states = 0;
+  double last_gap = 0.0;  // cost still to pay minus the estimate, at the last state before the goal
 };
 
 // Plans the problem, then replays the plan step by step and compares the
@@ -40,6 +41,7 @@ Checked check_along_the_plan(const std::string& problem) {
   while (true) {
     const double to_go = r.cost - sim.metric_value(s);
     EXPECT_LE(h->estimate(s), to_go + 1e-6) << problem << " at t=" << s.time;
+    if (to_go > 1e-9) out.last_gap = to_go - h->estimate(s);
     ++out.states;
     const bool act = step < r.plan.size() && std::abs(r.plan[step].time - s.time) < 1e-9;
     if (!act && step >= r.plan.size()) break;
@@ -67,6 +69,16 @@ TEST(StretchSchedule, NeverExceedsTheCostToGoAlongTheOptimalRoverPlans) {
   Checked three = check_along_the_plan("rover-3m.pddl");  // two coolings: the table of later pairs
   EXPECT_GT(three.states, 50);
   EXPECT_GT(three.h0, 1200.0);
+}
+
+// In the 2 m plan's last second the rover brakes from 4.5 cm/s with 0.97 cm
+// still needed; it must travel 2.25 cm to stop and can arrive only at the
+// next decision instant. Charging both ([StopDistance],
+// [GoalOnADecisionInstant]) leaves 1.9 of the 35.1 still to pay unseen
+// (18.8 before).
+TEST(StretchSchedule, TheLastStretchTravelsItsStopAndLastsToADecisionInstant) {
+  Checked base = check_along_the_plan("rover-problem.pddl");
+  EXPECT_LT(base.last_gap, 5.0);
 }
 
 }  // namespace
