@@ -163,9 +163,12 @@ void StretchSchedule::stretch_costs(std::size_t start, const std::vector<double>
     // [ExactLineTime] with non-negative intercepts the pro rata sum over
     // the stretch's own seconds is no more than its cost; otherwise whole
     // slices from the start, as before.
-    const double to = std::max(from + times[i], until);
+    const double to = std::clamp(std::max(from + times[i], until) / rates_.width, 0.0, static_cast<double>(n));
+    const std::size_t k = std::min(static_cast<std::size_t>(to), n - 1);  // the slice `to` falls in
+    const double into = (to - static_cast<double>(k)) * rates_.width;
     for (std::size_t j = 0; j < kRateLines; ++j) {
-      const double time_part = monotone_ ? line_time(j, 0.0, to) - before_from[j] : alpha_prefix_[j][end] - alpha_prefix_[j][start];
+      const double time_part = monotone_ ? alpha_prefix_[j][k] + rates_.alpha[j][k] * into - before_from[j]
+                                         : alpha_prefix_[j][end] - alpha_prefix_[j][start];
       best = std::max(best, time_part + by_gamma[j] + rates_.gamma[j][start + m] * part);
     }
     out[i] = best;
