@@ -5,13 +5,8 @@
 namespace pddl::planner {
 
 void BestFirstSearch::initialize() {
-  core::State s0 = sim_.initial_state();
-  const core::Outcome o = sim_.start(s0);
-  if (!o.ok()) {
-    result_.status = SearchStatus::INITIAL_STATE_INVALID;
-    result_.initial_violation = core::describe(task_, o);
-    return;
-  }
+  core::State s0;
+  if (!start_state(s0)) return;
   metric0_ = path_metric(s0);
   consider(-1, Label{}, s0, false);
 }

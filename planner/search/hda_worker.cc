@@ -15,13 +15,8 @@ HdaWorker::HdaWorker(HdaShared& shared, int me, const core::Task& task, core::Si
 void HdaWorker::initialize() {
   // Every thread simulates the start (the same on each, so the same
   // metric0); only the first one sends the root to its owner.
-  core::State s0 = sim_.initial_state();
-  const core::Outcome o = sim_.start(s0);
-  if (!o.ok()) {
-    result_.status = SearchStatus::INITIAL_STATE_INVALID;
-    result_.initial_violation = core::describe(task_, o);
-    return;
-  }
+  core::State s0;
+  if (!start_state(s0)) return;
   metric0_ = path_metric(s0);
   if (me_ != 0) return;
   route(s0, Parent{});

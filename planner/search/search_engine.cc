@@ -40,6 +40,15 @@ double SearchEngine::path_metric(const core::State& s) const {
   return task_.metric->minimize ? m : -m;
 }
 
+bool SearchEngine::start_state(core::State& s0) {
+  s0 = sim_.initial_state();
+  const core::Outcome o = sim_.start(s0);
+  if (o.ok()) return true;
+  result_.status = SearchStatus::INITIAL_STATE_INVALID;
+  result_.initial_violation = core::describe(task_, o);
+  return false;
+}
+
 bool SearchEngine::out_of_budget() {
   // The run's limits and signals, at every step (a cheap check: see SearchOptions::stop).
   if (options_.stop) {

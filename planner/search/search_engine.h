@@ -54,6 +54,9 @@ class SearchEngine {
   // The quantity searched: the metric (negated when maximised), or total
   // time when the problem states none.
   double path_metric(const core::State& s) const;
+  // The initial state, its start-of-plan events applied; false (and
+  // result_ says INITIAL_STATE_INVALID, with why) when that is invalid.
+  bool start_state(core::State& s0);
   // Is record `id` reached by a happening VAL would see as the plan's last?
   bool goal_at_a_happening(StateId id) const;
   bool is_goal(StateId id, const core::State& s) const;
