@@ -124,7 +124,7 @@ SearchEngine::Step HdaWorker::step() {
   take_inbox();
   const double incumbent = shared_.incumbent.load(std::memory_order_relaxed);
   while (!open_.empty() && open_.top().f < incumbent - 1e-9) {
-    const OpenEntry top = open_.top();
+    const AStarEntry top = open_.top();
     open_.pop();
     const StateId id(top.id);
     if (!space_.close(id, current_, stats_.reopened_stale)) continue;

@@ -20,6 +20,7 @@
 #include <queue>
 #include <vector>
 
+#include "planner/search/astar_open.h"
 #include "planner/search/search_engine.h"
 
 namespace pddl::planner {
@@ -73,19 +74,6 @@ class HdaWorker final : public SearchEngine {
   std::int32_t parent_thread(std::int32_t id) const { return parent_thread_[static_cast<std::size_t>(id)]; }
 
  private:
-  struct OpenEntry {
-    double f;
-    double h;  // ties: deeper first
-    std::uint64_t seq;
-    std::int32_t id;
-  };
-  struct OpenCompare {
-    bool operator()(const OpenEntry& a, const OpenEntry& b) const {
-      if (a.f != b.f) return a.f > b.f;
-      if (a.h != b.h) return a.h > b.h;
-      return a.seq > b.seq;
-    }
-  };
 
   void initialize() override;
   Step step() override;
@@ -109,7 +97,7 @@ class HdaWorker final : public SearchEngine {
   double metric0_ = 0.0;
   bool idle_ = false;
   int idle_spins_ = 0;
-  std::priority_queue<OpenEntry, std::vector<OpenEntry>, OpenCompare> open_;
+  AStarOpen open_;
   std::uint64_t seq_ = 0;
   std::vector<std::int16_t> parent_thread_;  // by record (at most 256 threads)
   std::vector<std::vector<HdaMessage>> outbox_;

@@ -219,7 +219,7 @@ SearchEngine::Step MpiWorker::step() {
   poll(true);
   if (done_) return Step::DONE;
   while (has_work()) {
-    const OpenEntry top = open_.top();
+    const AStarEntry top = open_.top();
     open_.pop();
     const StateId id(top.id);
     if (!space_.close(id, current_, stats_.reopened_stale)) continue;

@@ -40,6 +40,7 @@
 #include "planner/search/hda_worker.h"
 #include "planner/search/mpi/mpi_search.h"
 #include "planner/search/mpi/mpi_wire.h"
+#include "planner/search/astar_open.h"
 #include "planner/search/search_engine.h"
 
 namespace pddl::planner::mpi {
@@ -67,19 +68,6 @@ class MpiWorker final : public SearchEngine {
 
  private:
   enum Tag : int { STATES = 1, INCUMBENT, PROBE, REPLY, DONE, STOP };
-  struct OpenEntry {
-    double f;
-    double h;
-    std::uint64_t seq;
-    std::int32_t id;
-  };
-  struct OpenCompare {
-    bool operator()(const OpenEntry& a, const OpenEntry& b) const {
-      if (a.f != b.f) return a.f > b.f;
-      if (a.h != b.h) return a.h > b.h;
-      return a.seq > b.seq;
-    }
-  };
   // A probe's answer: the counts of one rank.
   struct Counts {
     std::int64_t wave = 0;
@@ -123,7 +111,7 @@ class MpiWorker final : public SearchEngine {
   int me_ = 0;
   int ranks_ = 1;
   double metric0_ = 0.0;
-  std::priority_queue<OpenEntry, std::vector<OpenEntry>, OpenCompare> open_;
+  AStarOpen open_;
   std::uint64_t seq_ = 0;
   std::vector<std::int32_t> parent_rank_;  // by record
   double incumbent_ = std::numeric_limits<double>::infinity();
