@@ -51,7 +51,7 @@ void read_plan(const core::Task& task, core::Simulator& sim, const HdaShared& sh
   for (std::int32_t id = shared.goal_id; id >= 0;) {
     const NodeInfo& node = workers[static_cast<std::size_t>(t)]->record(id);
     path.push_back(node);
-    t = workers[static_cast<std::size_t>(t)]->parent_thread(id);
+    t = workers[static_cast<std::size_t>(t)]->parent_worker(id);
     id = node.parent;
   }
   std::reverse(path.begin(), path.end());

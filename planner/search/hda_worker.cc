@@ -8,55 +8,15 @@ namespace pddl::planner {
 
 HdaWorker::HdaWorker(HdaShared& shared, int me, const core::Task& task, core::Simulator& sim, const TaskFacts& facts,
                      Heuristic& heuristic, const SearchOptions& options)
-    : SearchEngine(task, sim, facts, heuristic, options),
-      shared_(shared), me_(me), threads_(static_cast<int>(shared.inbox.size())),
-      outbox_(shared.inbox.size()) {}
+    : OwnerWorker(me, static_cast<int>(shared.inbox.size()), task, sim, facts, heuristic, options),
+      shared_(shared), outbox_(shared.inbox.size()) {}
 
 void HdaWorker::initialize() {
-  // Every thread simulates the start (the same on each, so the same
-  // metric0); only the first one sends the root to its owner.
-  core::State s0;
-  if (!start_state(s0)) return;
-  metric0_ = path_metric(s0);
-  if (me_ != 0) return;
-  route(s0, Parent{});
-  flush();
+  if (start_root()) flush();
 }
 
-void HdaWorker::route(const core::State& s, const Parent& from) {
-  const int owner = owner_of(space_.key_hash(s), threads_);
-  if (owner == me_) {
-    consider(s, from, true);  // packed by key_hash() just now
-  } else {
-    outbox_[static_cast<std::size_t>(owner)].push_back(HdaMessage{s, from});
-  }
-}
-
-// As BestFirstSearch::consider, at the owner: dominance, heuristic, cut by
-// the incumbent, open list.
-void HdaWorker::consider(const core::State& s, const Parent& from, bool packed) {
-  ++stats_.generated;
-  if (packed ? space_.dominated_packed(from.g) : space_.dominated(s, from.g)) {
-    ++stats_.dominated;
-    return;
-  }
-  ++stats_.evaluated;
-  const double h = heuristic_.estimate(s);
-  if (h == kDeadEnd || from.g + h >= shared_.incumbent.load(std::memory_order_relaxed) - 1e-9) {
-    ++stats_.dead_ends;
-    return;
-  }
-  NodeInfo info{from.g, h, s.time, from.parent, from.label, false, false, !s.fired_now.empty(), from.ends_now};
-  const StateId id = space_.add(s, info);
-  parent_thread_.push_back(static_cast<std::int16_t>(from.parent_thread));
-  open_.push({from.g + h, h, seq_++, id.value()});
-}
-
-void HdaWorker::expand(StateId id, const core::State& s) {
-  ++stats_.expanded;
-  successors_.generate(s, prunes_, [&](const Label& label, const core::State& succ) {
-    route(succ, Parent{path_metric(succ) - metric0_, id.value(), me_, label, ends_now(s, succ)});
-  });
+void HdaWorker::send_away(int owner, const core::State& s, const Parent& from) {
+  outbox_[static_cast<std::size_t>(owner)].push_back(HdaMessage{s, from});
 }
 
 void HdaWorker::offer_goal(StateId id, const core::State& s) {
@@ -122,21 +82,7 @@ bool HdaWorker::idle_or_done() {
 SearchEngine::Step HdaWorker::step() {
   if (shared_.abort.load(std::memory_order_relaxed)) return Step::DONE;
   take_inbox();
-  const double incumbent = shared_.incumbent.load(std::memory_order_relaxed);
-  while (!open_.empty() && open_.top().f < incumbent - 1e-9) {
-    const AStarEntry top = open_.top();
-    open_.pop();
-    const StateId id(top.id);
-    if (!space_.close(id, current_, stats_.reopened_stale)) continue;
-    stats_.last_f = top.f;
-    if (is_goal(id, current_)) {
-      offer_goal(id, current_);  // the others go on until none can beat it
-    } else {
-      expand(id, current_);
-      flush();
-    }
-    return Step::CONTINUE;
-  }
+  if (work_once()) return Step::CONTINUE;
   return idle_or_done() ? Step::DONE : Step::CONTINUE;
 }
 

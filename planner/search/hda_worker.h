@@ -20,20 +20,9 @@
 #include <queue>
 #include <vector>
 
-#include "planner/search/astar_open.h"
-#include "planner/search/search_engine.h"
+#include "planner/search/owner_worker.h"
 
 namespace pddl::planner {
-
-// How a successor was reached: its path cost and its parent, a record of
-// the thread that generated it.
-struct Parent {
-  double g = 0.0;
-  std::int32_t parent = -1;
-  std::int32_t parent_thread = -1;
-  Label label;
-  bool ends_now = false;
-};
 
 // A successor on its way to its owner.
 struct HdaMessage {
@@ -60,49 +49,30 @@ struct HdaShared {
   core::State goal_state;
 };
 
-class HdaWorker final : public SearchEngine {
+class HdaWorker final : public OwnerWorker {
  public:
   HdaWorker(HdaShared& shared, int me, const core::Task& task, core::Simulator& sim, const TaskFacts& facts,
             Heuristic& heuristic, const SearchOptions& options);
 
-  // The owner of a state, from its key hash (the high bits: the registry's
-  // own table uses the low ones).
-  static int owner_of(std::uint64_t hash, int threads) {
-    return static_cast<int>((hash >> 40) % static_cast<std::uint64_t>(threads));
-  }
-  const NodeInfo& record(std::int32_t id) const { return space_.node(StateId(id)); }
-  std::int32_t parent_thread(std::int32_t id) const { return parent_thread_[static_cast<std::size_t>(id)]; }
-
  private:
-
   void initialize() override;
   Step step() override;
   void finish(bool stopped) override;
-  std::size_t open_size() const override { return open_.size(); }
 
-  // To its owner: this thread (consider() now) or another (the outbox).
-  void route(const core::State& s, const Parent& from);
-  // `packed`: s is the state SearchSpace packed last (key_hash()).
-  void consider(const core::State& s, const Parent& from, bool packed);
-  void expand(StateId id, const core::State& s);
-  void offer_goal(StateId id, const core::State& s);
+  double incumbent() const override { return shared_.incumbent.load(std::memory_order_relaxed); }
+  void send_away(int owner, const core::State& s, const Parent& from) override;
+  void offer_goal(StateId id, const core::State& s) override;
+  void after_expand() override { flush(); }
   // Sends what the outboxes hold; takes in what the inbox holds.
   void flush();
   void take_inbox();
   bool idle_or_done();
 
   HdaShared& shared_;
-  const int me_;
-  const int threads_;
-  double metric0_ = 0.0;
   bool idle_ = false;
   int idle_spins_ = 0;
-  AStarOpen open_;
-  std::uint64_t seq_ = 0;
-  std::vector<std::int16_t> parent_thread_;  // by record (at most 256 threads)
   std::vector<std::vector<HdaMessage>> outbox_;
   std::vector<HdaMessage> batch_;
-  core::State current_;
 };
 
 }  // namespace pddl::planner

@@ -117,7 +117,7 @@ bool read_plan(MPI_Comm comm, const core::Task& task, core::Simulator& sim, cons
   MPI_Bcast(&id, 1, MPI_INT32_T, owner, comm);
   while (id >= 0) {
     Link link{};
-    if (me == owner) link = Link{w.record(id), w.parent_rank(id)};
+    if (me == owner) link = Link{w.record(id), w.parent_worker(id)};
     MPI_Bcast(&link, sizeof(Link), MPI_BYTE, owner, comm);
     path.push_back(link.node);
     owner = link.parent_rank;

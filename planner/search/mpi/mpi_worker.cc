@@ -15,6 +15,18 @@ namespace {
 constexpr int kBatchStates = 256;
 constexpr int kFlushEvery = 16;
 
+int rank_in(MPI_Comm comm) {
+  int r = 0;
+  MPI_Comm_rank(comm, &r);
+  return r;
+}
+
+int size_of(MPI_Comm comm) {
+  int n = 1;
+  MPI_Comm_size(comm, &n);
+  return n;
+}
+
 Ending ending_of(SearchStatus s) {
   switch (s) {
     case SearchStatus::TIME_LIMIT: return Ending::TIME_LIMIT;
@@ -28,10 +40,8 @@ Ending ending_of(SearchStatus s) {
 
 MpiWorker::MpiWorker(MPI_Comm comm, const core::Task& task, core::Simulator& sim, const TaskFacts& facts,
                      Heuristic& heuristic, const SearchOptions& options)
-    : SearchEngine(task, sim, facts, heuristic, options), comm_(comm) {
-  MPI_Comm_rank(comm_, &me_);
-  MPI_Comm_size(comm_, &ranks_);
-  const auto n = static_cast<std::size_t>(ranks_);
+    : OwnerWorker(rank_in(comm), size_of(comm), task, sim, facts, heuristic, options), comm_(comm) {
+  const auto n = static_cast<std::size_t>(workers_);
   outbox_.resize(n);
   outbox_states_.assign(n, 0);
   sent_to_.assign(n, 0);
@@ -39,50 +49,16 @@ MpiWorker::MpiWorker(MPI_Comm comm, const core::Task& task, core::Simulator& sim
 }
 
 void MpiWorker::initialize() {
-  // Every rank simulates the start (the same on each, so the same metric0);
-  // rank 0 sends the root to its owner. An invalid start is invalid on all.
-  core::State s0;
-  if (!start_state(s0)) return;
-  metric0_ = path_metric(s0);
-  if (me_ != 0) return;
-  route(s0, Parent{});
-  flush_all();
+  // An invalid start is invalid on every rank.
+  if (start_root()) flush_all();
 }
 
-void MpiWorker::route(const core::State& s, const Parent& from) {
-  const int owner = HdaWorker::owner_of(space_.key_hash(s), ranks_);
-  if (owner == me_) {
-    consider(s, from, true);  // packed by key_hash() just now
-    return;
-  }
+void MpiWorker::send_away(int owner, const core::State& s, const Parent& from) {
   put_message(outbox_[static_cast<std::size_t>(owner)], HdaMessage{s, from});
   if (++outbox_states_[static_cast<std::size_t>(owner)] >= kBatchStates) flush(owner);
 }
 
-// As HdaWorker::consider: dominance, heuristic, cut by the incumbent.
-void MpiWorker::consider(const core::State& s, const Parent& from, bool packed) {
-  ++stats_.generated;
-  if (packed ? space_.dominated_packed(from.g) : space_.dominated(s, from.g)) {
-    ++stats_.dominated;
-    return;
-  }
-  ++stats_.evaluated;
-  const double h = heuristic_.estimate(s);
-  if (h == kDeadEnd || from.g + h >= incumbent_ - 1e-9) {
-    ++stats_.dead_ends;
-    return;
-  }
-  NodeInfo info{from.g, h, s.time, from.parent, from.label, false, false, !s.fired_now.empty(), from.ends_now};
-  const StateId id = space_.add(s, info);
-  parent_rank_.push_back(from.parent_thread);
-  open_.push({from.g + h, h, seq_++, id.value()});
-}
-
-void MpiWorker::expand(StateId id, const core::State& s) {
-  ++stats_.expanded;
-  successors_.generate(s, prunes_, [&](const Label& label, const core::State& succ) {
-    route(succ, Parent{path_metric(succ) - metric0_, id.value(), me_, label, ends_now(s, succ)});
-  });
+void MpiWorker::after_expand() {
   if (++since_flush_ >= kFlushEvery) flush_all();
 }
 
@@ -92,7 +68,7 @@ void MpiWorker::offer_goal(StateId id, const core::State& s) {
   incumbent_ = goal_g_ = g;
   goal_id_ = id.value();
   goal_state_ = s;
-  for (int r = 0; r < ranks_; ++r)
+  for (int r = 0; r < workers_; ++r)
     if (r != me_) send_value(r, INCUMBENT, g);
 }
 
@@ -114,7 +90,7 @@ void MpiWorker::flush(int to) {
 }
 
 void MpiWorker::flush_all() {
-  for (int r = 0; r < ranks_; ++r) flush(r);
+  for (int r = 0; r < workers_; ++r) flush(r);
   since_flush_ = 0;
   reclaim_sends();
 }
@@ -187,8 +163,8 @@ void MpiWorker::start_wave() {
   wave_ = Counts{wave_.wave + 1, batches_sent_, batches_received_, 1};
   wave_open_ = true;
   wave_answers_ = 0;
-  for (int r = 1; r < ranks_; ++r) send_value(r, PROBE, wave_.wave);
-  if (ranks_ == 1) answer(Counts{wave_.wave, 0, 0, 1});  // no one else to ask
+  for (int r = 1; r < workers_; ++r) send_value(r, PROBE, wave_.wave);
+  if (workers_ == 1) answer(Counts{wave_.wave, 0, 0, 1});  // no one else to ask
 }
 
 void MpiWorker::answer(const Counts& c) {
@@ -196,7 +172,7 @@ void MpiWorker::answer(const Counts& c) {
   wave_.sent += c.sent;
   wave_.received += c.received;
   wave_.idle = wave_.idle && c.idle;
-  if (++wave_answers_ < (ranks_ == 1 ? 1 : ranks_ - 1)) return;
+  if (++wave_answers_ < (workers_ == 1 ? 1 : workers_ - 1)) return;
   wave_open_ = false;
   const bool quiet = wave_.idle && wave_.sent == wave_.received;
   if (quiet && last_wave_quiet_ && wave_.sent == last_wave_.sent && wave_.received == last_wave_.received) {
@@ -212,24 +188,14 @@ void MpiWorker::end_all(Ending how) {
   if (done_) return;
   done_ = true;
   ending_ = how;
-  for (int r = 1; r < ranks_; ++r) send_value(r, DONE, how);
+  for (int r = 1; r < workers_; ++r) send_value(r, DONE, how);
 }
 
 SearchEngine::Step MpiWorker::step() {
   poll(true);
   if (done_) return Step::DONE;
-  while (has_work()) {
-    const AStarEntry top = open_.top();
-    open_.pop();
-    const StateId id(top.id);
-    if (!space_.close(id, current_, stats_.reopened_stale)) continue;
-    stats_.last_f = top.f;
+  if (work_once()) {
     idle_spins_ = 0;
-    if (is_goal(id, current_)) {
-      offer_goal(id, current_);  // the others go on until none can beat it
-    } else {
-      expand(id, current_);
-    }
     return Step::CONTINUE;
   }
   // Idle: send what is waiting, let rank 0 ask whether all are, and give
@@ -265,7 +231,7 @@ Ending MpiWorker::wait_for_done(Ending mine) {
 void MpiWorker::drain() {
   std::vector<std::int64_t> expected(sent_to_.size());
   MPI_Alltoall(sent_to_.data(), 1, MPI_INT64_T, expected.data(), 1, MPI_INT64_T, comm_);
-  for (int r = 0; r < ranks_; ++r) {
+  for (int r = 0; r < workers_; ++r) {
     const auto i = static_cast<std::size_t>(r);
     while (received_from_[i] < expected[i]) {
       MPI_Status st;

@@ -1,6 +1,6 @@
 // One rank of the MPI search (mpi_search.h): HDA*'s worker (hda_worker.h)
 // with ranks for threads. It owns the states whose key hash falls to it
-// (HdaWorker::owner_of over the ranks), with its own open list, search
+// (OwnerWorker::owner_of over the ranks), with its own open list, search
 // space, simulator and heuristic; a successor owned by another rank is
 // serialised (mpi_wire.h) into that rank's batch, sent with MPI_Isend when
 // the batch is full, every few expansions, and before the rank idles. A goal
@@ -40,12 +40,11 @@
 #include "planner/search/hda_worker.h"
 #include "planner/search/mpi/mpi_search.h"
 #include "planner/search/mpi/mpi_wire.h"
-#include "planner/search/astar_open.h"
-#include "planner/search/search_engine.h"
+#include "planner/search/owner_worker.h"
 
 namespace pddl::planner::mpi {
 
-class MpiWorker final : public SearchEngine {
+class MpiWorker final : public OwnerWorker {
  public:
   MpiWorker(MPI_Comm comm, const core::Task& task, core::Simulator& sim, const TaskFacts& facts, Heuristic& heuristic,
             const SearchOptions& options);
@@ -59,8 +58,6 @@ class MpiWorker final : public SearchEngine {
   // Receives what the other ranks still sent this rank (see the header).
   void drain();
 
-  const NodeInfo& record(std::int32_t id) const { return space_.node(StateId(id)); }
-  std::int32_t parent_rank(std::int32_t id) const { return parent_rank_[static_cast<std::size_t>(id)]; }
   double goal_cost() const { return goal_g_; }  // infinity: this rank found no goal
   std::int32_t goal_id() const { return goal_id_; }
   const core::State& goal_state() const { return goal_state_; }
@@ -79,13 +76,11 @@ class MpiWorker final : public SearchEngine {
   void initialize() override;
   Step step() override;
   void finish(bool) override {}
-  std::size_t open_size() const override { return open_.size(); }
 
-  void route(const core::State& s, const Parent& from);
-  void consider(const core::State& s, const Parent& from, bool packed);
-  void expand(StateId id, const core::State& s);
-  void offer_goal(StateId id, const core::State& s);
-  bool has_work() const { return !open_.empty() && open_.top().f < incumbent_ - 1e-9; }
+  double incumbent() const override { return incumbent_; }
+  void send_away(int owner, const core::State& s, const Parent& from) override;
+  void offer_goal(StateId id, const core::State& s) override;
+  void after_expand() override;
 
   // Messages: every send is non-blocking and counted by destination.
   void send(int to, Tag tag, std::vector<char> bytes);
@@ -108,17 +103,10 @@ class MpiWorker final : public SearchEngine {
   void end_all(Ending how);
 
   MPI_Comm comm_;
-  int me_ = 0;
-  int ranks_ = 1;
-  double metric0_ = 0.0;
-  AStarOpen open_;
-  std::uint64_t seq_ = 0;
-  std::vector<std::int32_t> parent_rank_;  // by record
   double incumbent_ = std::numeric_limits<double>::infinity();
   double goal_g_ = std::numeric_limits<double>::infinity();
   std::int32_t goal_id_ = -1;
   core::State goal_state_;
-  core::State current_;
 
   std::vector<WireWriter> outbox_;     // by destination
   std::vector<int> outbox_states_;     // states in each
