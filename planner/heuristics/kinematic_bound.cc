@@ -238,13 +238,7 @@ double KinematicBound::least_stop(const core::State& s) const {
     t += h;
     double accel = chain_.a_lo;
     if (std::isfinite(chain_.step_down)) {
-      double n = std::floor(t / dt_ + kEps) + 1.0;
-      if (chain_.has_token) {
-        double tokens = held ? 1.0 : 0.0;
-        if (t + kEps >= phase) tokens += std::floor((t - phase) * chain_.clock_rate / chain_.period + kEps) + 1.0;
-        n = std::min(n, tokens);
-      }
-      accel = std::max(chain_.a_lo, base - chain_.step_down * n - chain_.jerk * t);
+      accel = std::max(chain_.a_lo, base - chain_.step_down * commands_by(t, held, phase) - chain_.jerk * t);
     }
     vel += accel * h;
     if (vel <= 0.0) break;
@@ -302,6 +296,16 @@ const std::vector<double>& KinematicBound::progress_envelope(const core::State& 
   return envelopes_[key] = std::move(out);
 }
 
+double KinematicBound::commands_by(double t, bool held, double phase) const {
+  double n = std::floor(t / dt_ + kEps) + 1.0;  // one per decision instant from now
+  if (chain_.has_token) {
+    double tokens = held ? 1.0 : 0.0;
+    if (t + kEps >= phase) tokens += std::floor((t - phase) * chain_.clock_rate / chain_.period + kEps) + 1.0;
+    n = std::min(n, tokens);
+  }
+  return n;
+}
+
 std::vector<double> KinematicBound::rest_envelope(double step, std::size_t count) const {
   return envelope(0.0, 0.0, true, 0.0, step, count);
 }
@@ -319,13 +323,7 @@ std::vector<double> KinematicBound::envelope(double v0, double a0, bool held, do
       const double w = t + dtc;  // the right end: acceleration only grows
       double accel = chain_.a_hi;
       if (std::isfinite(chain_.step_up)) {
-        double n = std::floor(w / dt_ + kEps) + 1.0;
-        if (chain_.has_token) {
-          double tokens = held ? 1.0 : 0.0;
-          if (w + kEps >= phase) tokens += std::floor((w - phase) * chain_.clock_rate / chain_.period + kEps) + 1.0;
-          n = std::min(n, tokens);
-        }
-        accel = std::min(chain_.a_hi, base + chain_.step_up * n);
+        accel = std::min(chain_.a_hi, base + chain_.step_up * commands_by(w, held, phase));
       }
       vel = std::min(cap_, vel + std::max(0.0, accel) * dtc);
       x += vel * dtc;

@@ -94,6 +94,10 @@ class KinematicBound {
   // The current stretch's table for state s.
   const std::vector<double>& current_table(const core::State& s);
 
+  // How many commands can have been given by t seconds from now: one per
+  // decision instant, and no more than the tokens (`held` now, the next due
+  // `phase` seconds from now) allow.
+  double commands_by(double t, bool held, double phase) const;
   std::vector<double> envelope(double v0, double a0, bool held, double phase, double step,
                                std::size_t count) const;
   std::unordered_map<std::uint64_t, std::vector<double>> envelopes_;
