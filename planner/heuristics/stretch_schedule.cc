@@ -224,8 +224,8 @@ double StretchSchedule::estimate(const core::State& s, double now, double progre
   // no less (monotone_), so each candidate costs at least that one.
   const double stop = monotone_ ? kinematics_.least_stop(s) : 0.0;
   if (stop > 0.0 && picks > 0) {
-    const std::vector<double> ends{0.0, times_[0]};
-    stretch_costs(here, env, ends, 2, stop_, stop, now);
+    ends_.assign({0.0, times_[0]});
+    stretch_costs(here, env, ends_, 2, stop_, stop, now);
     for (std::size_t p = 0; p < picks; ++p) costs_[p] = std::max(costs_[p], stop_[1]);
   }
   double least = kInf;
@@ -247,8 +247,8 @@ double StretchSchedule::estimate(const core::State& s, double now, double progre
       // or after its earliest rest.
       const double dt = kinematics_.step();
       const double until = k == 0 && dt > 0 ? std::ceil((now + t) / dt - 1e-9) * dt : 0.0;
-      const std::vector<double> ends{0.0, t};
-      stretch_costs(here, env, ends, 2, costs_, std::max(progress, stop), now, until);  // lengths 0 and the progress
+      ends_.assign({0.0, t});
+      stretch_costs(here, env, ends_, 2, costs_, std::max(progress, stop), now, until);  // lengths 0 and the progress
       c = costs_[1];
     }
     if (std::isfinite(c)) least = std::min(least, c + later(k, here + static_cast<std::size_t>(std::floor(t / w)), 0));

@@ -91,7 +91,7 @@ class StretchSchedule {
   std::size_t max_resets_ = 0;
   std::vector<double> dwell_prefix_;                              // per slice boundary: sum of rate * width
   std::array<std::vector<double>, kRateLines> alpha_prefix_;      // the same per line
-  std::vector<double> times_, costs_, stop_;                      // scratch of estimate()
+  std::vector<double> times_, costs_, stop_, ends_;               // scratch of estimate()
   std::vector<double> rest_time_;                    // per cell: T from rest
   std::vector<std::size_t> lag_of_;                  // per cell: slices of rest_time_
   std::vector<double> rest_env_;                     // progress envelope from rest, per slice
