@@ -34,12 +34,6 @@ KinematicBound::KinematicBound(const KinematicChain& chain, double dt, double lo
   rest_ = table(lattice_ ? lattice_endings(0, 0) : box_endings(0.0), cells_);
 }
 
-// Braking from speed v at the switch: a := 0, then a' = -jerk until rest.
-namespace {
-double braking_time(double v, double jerk) { return v > 0 ? std::sqrt(2.0 * v / jerk) : 0.0; }
-double braking_distance(double v, double jerk) { return (2.0 / 3.0) * v * braking_time(v, jerk); }
-}  // namespace
-
 KinematicBound::Endings KinematicBound::lattice_endings(int v_index, int a_index) const {
   const double c = chain_.step_up, dv = c * dt_;
   const int v_top = static_cast<int>(std::floor(chain_.v_max / dv + kEps));

@@ -31,6 +31,7 @@
 // the metric.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <unordered_map>
@@ -41,6 +42,11 @@
 #include "planner/analysis/kinematics/kinematic_chain.h"
 
 namespace pddl::planner {
+
+// Braking from speed v at the switch into a braking mode: a := 0, then
+// a' = -jerk until rest.
+inline double braking_time(double v, double jerk) { return v > 0 ? std::sqrt(2.0 * v / jerk) : 0.0; }
+inline double braking_distance(double v, double jerk) { return (2.0 / 3.0) * v * braking_time(v, jerk); }
 
 class KinematicBound {
  public:
@@ -78,6 +84,9 @@ class KinematicBound {
   void use_speed_cap(double cap) { cap_ = std::min(chain_.v_max, cap); }
 
   const KinematicChain& chain() const { return chain_; }
+  // The command lattice holds (the header comment): the stretch tables come
+  // from the dynamic program, not the box.
+  bool on_lattice() const { return lattice_; }
   double grid() const { return grid_; }
   // Least time to cover `length` from rest to rest (tests).
   double rest_time(double length) const;

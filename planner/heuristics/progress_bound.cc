@@ -81,10 +81,12 @@ double ProgressBound::in_order(std::size_t ci, std::size_t g, std::size_t k, con
         rates.alpha[j].push_back(sl.alpha[j]);
         rates.gamma[j].push_back(sl.gamma[j]);
       }
+      rates.hulls.push_back(sl.hull);
     }
     const double most = ach.kinematic_progress;
     const int pairs = static_cast<int>(std::ceil(most / lm->gain));
-    schedule.emplace(std::move(rates), *kin, lm->gain, lm->per_reset(), most, pairs);
+    schedule.emplace(std::move(rates), *kin, lm->gain, lm->per_reset(), most, pairs,
+                     read_braking_entry(task_, kin->chain(), *lm));
   }
   const int resets = static_cast<int>(lm->resets_needed(s, fluents()[ci].x, theta));
   const bool in_dwell = s.atoms[lm->dwell_mode.index()];
@@ -237,6 +239,8 @@ void ProgressBound::rate_lines(Slice& out) {
     }
     hull_.emplace_back(r, rho);
   }
+  out.hull.clear();
+  for (const auto& [r, rho] : hull_) out.hull.emplace_back(rho, r);
   for (std::size_t j = 0; j < kLines; ++j) {
     const double at = hull_.back().second * static_cast<double>(j) / static_cast<double>(kLines - 1);
     std::size_t e = 0;

@@ -69,6 +69,7 @@ class ProgressBound {
     // Lines under R: R >= alpha[j] + gamma[j] rho in every mode where x
     // progresses, and R >= alpha[j] in every mode (stretch_schedule.h).
     std::array<double, kLines> alpha{}, gamma{};
+    RateHull hull;  // the lower hull the lines are taken from, as (rho, R)
   };
   struct Profile {  // per (progress fluent, goal atom): slices up to the deadline
     std::vector<Slice> slices;

@@ -29,8 +29,8 @@ std::size_t cells_per_stretch(std::size_t rows, int max_resets, double max_progr
 }  // namespace
 
 StretchSchedule::StretchSchedule(SliceRates rates, KinematicBound& kinematics, double gain, double dwell_seconds,
-                                 double max_progress, int max_resets)
-    : rates_(std::move(rates)), kinematics_(kinematics), gain_(gain), dwell_(dwell_seconds) {
+                                 double max_progress, int max_resets, BrakingEntry braking)
+    : rates_(std::move(rates)), kinematics_(kinematics), gain_(gain), dwell_(dwell_seconds), braking_(braking) {
   const std::size_t n = slices();
   const double w = rates_.width;
   const std::size_t cells = cells_per_stretch((n + kStride - 1) / kStride, max_resets, max_progress, gain_);
@@ -52,12 +52,7 @@ StretchSchedule::StretchSchedule(SliceRates rates, KinematicBound& kinematics, d
   rest_time_.resize(stretch_cells_);
   for (std::size_t i = 0; i < stretch_cells_; ++i) rest_time_[i] = kinematics_.rest_time(static_cast<double>(i) * cell_);
   rest_env_ = kinematics_.rest_envelope(w, n);
-  cost_.assign(n * stretch_cells_, kInf);
-  std::vector<double> row;
-  for (std::size_t s = 0; s < n; ++s) {
-    stretch_costs(s, rest_env_, rest_time_, stretch_cells_, row, cell_, static_cast<double>(s) * w);
-    std::copy(row.begin(), row.end(), cost_.begin() + static_cast<std::ptrdiff_t>(s * stretch_cells_));
-  }
+  fill_costs();
 
   // best_[j][row * P + r]: the least cost of at least j dwell-and-stretch
   // pairs from the row's slice covering r cells. At least j pairs are one
@@ -98,9 +93,38 @@ StretchSchedule::StretchSchedule(SliceRates rates, KinematicBound& kinematics, d
   }
 }
 
+// cost_ and mid_cost_: per start slice and length, the larger of the lines'
+// bound and [TrajectoryCost].
+void StretchSchedule::fill_costs() {
+  const std::size_t n = slices();
+  const double w = rates_.width;
+  cost_.assign(n * stretch_cells_, kInf);
+  if (!rates_.hulls.empty() && kinematics_.on_lattice()) {
+    trajectory_.emplace(kinematics_, w, rates_.hulls, cell_, stretch_cells_);
+    if (!trajectory_->usable()) trajectory_.reset();
+  }
+  mid_cost_.assign(n * stretch_cells_, kInf);
+  const double rest_need = braking_.known ? braking_.threshold - braking_.after_reset : 0.0;
+  std::vector<double> row;
+  for (std::size_t s = 0; s < n; ++s) {
+    stretch_costs(s, rest_env_, rest_time_, stretch_cells_, row, cell_, static_cast<double>(s) * w);
+    std::vector<double> mid = row;
+    if (trajectory_) {
+      trajectory_->from_rest(static_cast<double>(s) * w, rest_need, false, own_);
+      for (std::size_t i = 0; i < stretch_cells_; ++i) row[i] = std::max(row[i], own_[i]);
+      trajectory_->from_rest(static_cast<double>(s) * w, rest_need, braking_.dwell_after_braking, own_);
+      for (std::size_t i = 0; i < stretch_cells_; ++i) mid[i] = std::max(mid[i], own_[i]);
+    }
+    std::copy(row.begin(), row.end(), cost_.begin() + static_cast<std::ptrdiff_t>(s * stretch_cells_));
+    std::copy(mid.begin(), mid.end(), mid_cost_.begin() + static_cast<std::ptrdiff_t>(s * stretch_cells_));
+  }
+
+}
+
 double StretchSchedule::stretch_then(std::size_t go, std::size_t r, std::size_t j) const {
   const std::size_t n = slices(), P = progress_cells_;
-  const double* cost = &cost_[go * stretch_cells_];
+  const double* cost = &mid_cost_[go * stretch_cells_];  // a dwell follows
+  const double* last = j - 1 == 0 ? &cost_[go * stretch_cells_] : cost;
   const std::vector<double>& rest = best_[std::max<std::size_t>(j - 1, 1)];  // pairs after a stretch that leaves progress
   double least = kInf;
   // The stretch covers [i, i + 1) cells, less than r: the rest is for at
@@ -113,8 +137,15 @@ double StretchSchedule::stretch_then(std::size_t go, std::size_t r, std::size_t 
     least = std::min(least, cost[i] + rest[(end / kStride) * P + (r - i - 1)]);
   }
   // Or all of it: at least r cells, as cheap as exactly r.
-  if (r < stretch_cells_ && std::isfinite(cost[r])) least = std::min(least, cost[r] + later(j - 1, go + lag_of_[r], 0));
+  if (r < stretch_cells_ && std::isfinite(last[r])) least = std::min(least, last[r] + later(j - 1, go + lag_of_[r], 0));
   return least;
+}
+
+bool StretchSchedule::current_own(const core::State& s, double now, bool must_brake) {
+  if (!trajectory_) return false;
+  // Progress the current stretch makes before it can brake.
+  const double need = braking_.known ? std::max(0.0, braking_.threshold - s.values[braking_.companion.index()]) : 0.0;
+  return trajectory_->current(s, now, need, must_brake, own_);
 }
 
 double StretchSchedule::dwell_cost(std::size_t start, double seconds) const {
@@ -228,6 +259,9 @@ double StretchSchedule::estimate(const core::State& s, double now, double progre
     stretch_costs(here, env, ends_, 2, stop_, stop, now);
     for (std::size_t p = 0; p < picks; ++p) costs_[p] = std::max(costs_[p], stop_[1]);
   }
+  // [TrajectoryCost] a candidate leaves progress for later: a dwell follows it.
+  if (current_own(s, now, braking_.dwell_after_braking))
+    for (std::size_t p = 0; p < picks; ++p) costs_[p] = std::max(costs_[p], own_[std::min(p * kCurrentStep, own_.size() - 1)]);
   double least = kInf;
   for (std::size_t p = 0; p < picks; ++p) {
     const std::size_t i = p * kCurrentStep;
@@ -250,6 +284,8 @@ double StretchSchedule::estimate(const core::State& s, double now, double progre
       ends_.assign({0.0, t});
       stretch_costs(here, env, ends_, 2, costs_, std::max(progress, stop), now, until);  // lengths 0 and the progress
       c = costs_[1];
+      if (current_own(s, now, k >= 1 && braking_.dwell_after_braking))
+        c = std::max(c, own_[std::min(own_.size() - 1, static_cast<std::size_t>(std::floor(progress / cell_)))]);
     }
     if (std::isfinite(c)) least = std::min(least, c + later(k, here + static_cast<std::size_t>(std::floor(t / w)), 0));
   }

@@ -29,10 +29,12 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <vector>
 
 #include "core/task/state.h"
 #include "planner/heuristics/kinematic_bound.h"
+#include "planner/heuristics/stretch_cost.h"
 
 namespace pddl::planner {
 
@@ -46,12 +48,15 @@ struct SliceRates {
   double width = 0.25;
   std::vector<double> kappa, dwell;
   std::array<std::vector<double>, kRateLines> alpha, gamma;
+  // Per slice, the hull under the rate as a function of the progress rate
+  // (stretch_cost.h); empty: the stretches are costed by the lines only.
+  std::vector<RateHull> hulls;
 };
 
 class StretchSchedule {
  public:
   StretchSchedule(SliceRates rates, KinematicBound& kinematics, double gain, double dwell_seconds,
-                  double max_progress, int max_resets);
+                  double max_progress, int max_resets, BrakingEntry braking = {});
 
   // From state s at time `now`: `progress` still to make, `resets` still
   // needed, the current stretch making at most `first_cap`; `in_dwell` with
@@ -95,11 +100,20 @@ class StretchSchedule {
   std::vector<double> rest_time_;                    // per cell: T from rest
   std::vector<std::size_t> lag_of_;                  // per cell: slices of rest_time_
   std::vector<double> rest_env_;                     // progress envelope from rest, per slice
-  // cost_[slice * stretch_cells_ + i]: a stretch from rest starting at the slice, i cells.
-  std::vector<double> cost_;
+  // cost_[slice * stretch_cells_ + i]: a stretch from rest starting at the
+  // slice, i cells, the last of the plan; mid_cost_: one a dwell follows.
+  std::vector<double> cost_, mid_cost_;
   // best_[j][row * progress_cells_ + r]: at least j dwell-and-stretch pairs
   // from the row's slice, covering r cells (see the constructor).
   std::vector<std::vector<double>> best_;
+  // [TrajectoryCost] the stretches' own costs along the lattice's speed
+  // profiles; the larger of it and the lines counts.
+  std::optional<StretchCost> trajectory_;
+  BrakingEntry braking_;
+  std::vector<double> own_;  // scratch of estimate()
+  void fill_costs();
+  // [TrajectoryCost] of the current stretch from s into own_; false: none known.
+  bool current_own(const core::State& s, double now, bool must_brake);
 };
 
 }  // namespace pddl::planner

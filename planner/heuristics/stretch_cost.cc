@@ -1,0 +1,338 @@
+#include "planner/heuristics/stretch_cost.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include "planner/analysis/affine.h"
+#include "planner/analysis/effect_blocks.h"
+#include "planner/analysis/mutex_groups.h"
+
+namespace pddl::planner {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kEps = 1e-9;
+constexpr int kSub = 8;                 // sub-steps per interval (and braking switch samples)
+constexpr int kBrakeSub = 32;           // sub-steps of a braking phase
+constexpr std::size_t kGrid = 128;      // speeds of Hs per slice
+// Entries of each of the two tables W (floats): 2^25, 128 MB each.
+constexpr double kMaxEntries = static_cast<double>(1 << 25);
+
+// H at rho: the hull through its vertices, flat beyond the last (no state
+// is faster than the largest rho of any piece).
+double hull_at(const RateHull& hull, double rho) {
+  if (hull.empty()) return 0.0;
+  if (rho <= hull.front().first) return hull.front().second;
+  for (std::size_t i = 1; i < hull.size(); ++i) {
+    const auto& [x1, y1] = hull[i];
+    if (rho <= x1) {
+      const auto& [x0, y0] = hull[i - 1];
+      return x1 > x0 ? y0 + (y1 - y0) * (rho - x0) / (x1 - x0) : std::min(y0, y1);
+    }
+  }
+  return hull.back().second;
+}
+
+// The lower bound on y that `cond`'s top-level comparisons give (-inf: none).
+double least_companion(const core::Condition& cond, core::NumVarId y, std::size_t n) {
+  double k = -kInf;
+  for (const core::Comparison* cmp : top_level_comparisons(cond)) {
+    const auto b = bound_on(*cmp, y.value(), n);
+    if (b && b->lower) k = std::max(k, b->root);
+  }
+  return k;
+}
+
+}  // namespace
+
+BrakingEntry read_braking_entry(const core::Task& task, const KinematicChain& chain, const DwellLandmark& lm) {
+  BrakingEntry out;
+  out.companion = lm.companion;
+  if (chain.jerk_modes.empty()) return out;
+  const std::size_t n = task.numvar_names.size();
+  double threshold = kInf, after = -kInf;
+  bool only_braking = true, enters_dwell = false;
+  for (const Block& b : all_blocks(task)) {
+    if (const core::NumericEffect* e = effect_on(*b.effect, lm.companion)) {
+      if (!is_constant_assign(*e)) return out;
+      after = std::max(after, e->value.code[0].value);
+    }
+    const bool brakes = std::any_of(chain.jerk_modes.begin(), chain.jerk_modes.end(),
+                                    [&](core::AtomId m) { return contains(b.effect->adds, m); });
+    if (brakes) {
+      double k = b.pre ? least_companion(*b.pre, lm.companion, n) : -kInf;
+      if (b.effect->condition.kind != core::Condition::Kind::TRUE)
+        k = std::max(k, least_companion(b.effect->condition, lm.companion, n));
+      if (!(k > -kInf)) return out;
+      threshold = std::min(threshold, k);
+    }
+    if (contains(b.effect->adds, lm.dwell_mode)) {
+      enters_dwell = true;
+      const std::vector<core::AtomId> needs = b.pre ? required_atoms(*b.pre) : std::vector<core::AtomId>{};
+      only_braking = only_braking && std::any_of(chain.jerk_modes.begin(), chain.jerk_modes.end(),
+                                                 [&](core::AtomId m) { return contains(needs, m); });
+    }
+  }
+  if (!std::isfinite(threshold) || !std::isfinite(after)) return out;
+  out.known = true;
+  out.threshold = threshold;
+  out.after_reset = after;
+  out.dwell_after_braking = enters_dwell && only_braking;
+  return out;
+}
+
+StretchCost::StretchCost(const KinematicBound& kinematics, double width, const std::vector<RateHull>& hulls,
+                         double cell, std::size_t cells)
+    : kin_(kinematics), width_(width), cell_(cell), cells_(cells) {
+  const KinematicChain& chain = kin_.chain();
+  dt_ = kin_.step();
+  c_ = chain.step_up;
+  if (!kin_.on_lattice() || !(width_ > 0) || !(dt_ > 0) || hulls.empty() || cells_ < 2 || !(cell_ > 0)) return;
+  dv_ = c_ * dt_;
+  unit_ = 0.5 * c_ * dt_ * dt_;
+  v_top_ = static_cast<int>(std::floor(chain.v_max / dv_ + kEps));
+  a_bottom_ = static_cast<int>(std::ceil(chain.a_lo / c_ - kEps));
+  a_top_ = static_cast<int>(std::floor(chain.a_hi / c_ + kEps));
+  braking_ = !chain.jerk_modes.empty() && chain.jerk > 0;
+  jerk_ = chain.jerk;
+  v_max_ = chain.v_max;
+  if (v_top_ < 1 || a_top_ < a_bottom_) return;
+  vs_ = static_cast<std::size_t>(v_top_ + 1);
+  as_ = static_cast<std::size_t>(a_top_ - a_bottom_ + 1);
+  const double top = static_cast<double>(cells_ - 1) * cell_;
+  units_ = static_cast<std::size_t>(std::floor(top / unit_ + kEps));
+  slices_ = hulls.size();
+  instants_ = static_cast<std::size_t>(std::floor(static_cast<double>(slices_) * width_ / dt_ + kEps)) + 1;
+  if (static_cast<double>(instants_) * static_cast<double>(vs_ * as_) * static_cast<double>(units_ + 1) > kMaxEntries)
+    return;
+
+  // Hs: H sampled at g * delta, then the least over later slices and
+  // faster speeds (both keep it below H, and make it monotone in each).
+  grid_ = kGrid + 1;
+  delta_ = static_cast<double>(v_top_) * dv_ / static_cast<double>(kGrid);
+  hs_.assign(slices_ * grid_, 0.0);
+  for (std::size_t k = slices_; k-- > 0;) {
+    double* out = &hs_[k * grid_];
+    for (std::size_t g = 0; g < grid_; ++g) {
+      double h = hull_at(hulls[k], static_cast<double>(g) * delta_);
+      if (!(h >= 0.0)) h = 0.0;  // a rate below 0 (or NaN) would count against the bound
+      out[g] = k + 1 < slices_ ? std::min(h, hs_[(k + 1) * grid_ + g]) : h;
+    }
+    for (std::size_t g = grid_ - 1; g-- > 0;) out[g] = std::min(out[g], out[g + 1]);
+  }
+  if (braking_) {
+    brake_.assign(slices_ * grid_, kInf);
+    for (std::size_t k = 0; k < slices_; ++k)
+      for (std::size_t g = 0; g < grid_; ++g)
+        brake_[k * grid_ + g] = braking_cost(static_cast<double>(k) * width_, static_cast<double>(g) * delta_, 0.0);
+  }
+  backward();
+  usable_ = true;
+}
+
+double StretchCost::rate(std::size_t slice, double v) const {
+  const double at = std::max(0.0, v) / delta_;
+  const std::size_t g = std::min(grid_ - 1, static_cast<std::size_t>(std::floor(at + kEps)));
+  return hs_[slice * grid_ + g];
+}
+
+double StretchCost::rate_at(double t, double v) const {
+  // Rounded towards the earlier slice: rates only grow with time.
+  const double q = std::floor(t / width_ + kEps);
+  if (q >= static_cast<double>(slices_)) return kInf;
+  return rate(static_cast<std::size_t>(std::max(0.0, q)), v);
+}
+
+double StretchCost::brake(double t, double v) const {
+  const double q = std::floor(t / width_ + kEps);
+  if (q >= static_cast<double>(slices_)) return kInf;
+  const std::size_t g = std::min(grid_ - 1, static_cast<std::size_t>(std::floor(std::max(0.0, v) / delta_ + kEps)));
+  return brake_[static_cast<std::size_t>(std::max(0.0, q)) * grid_ + g];
+}
+
+double StretchCost::braking_cost(double t, double v, double a) const {
+  if (!(v > 0)) return 0.0;
+  const double j = jerk_;
+  const double stop = (a + std::sqrt(a * a + 2.0 * j * v)) / j;
+  auto speed = [&](double u) { return std::max(0.0, v + a * u - 0.5 * j * u * u); };
+  const double h = stop / kBrakeSub;
+  double sum = 0.0;
+  for (int i = 0; i < kBrakeSub; ++i) {
+    // v(u) is concave: its least over a sub-step is at an end.
+    const double lo = std::min(speed(i * h), speed((i + 1) * h));
+    sum += rate_at(t + i * h, lo) * h;
+    if (!std::isfinite(sum)) return kInf;
+  }
+  return sum * (1.0 - 1e-9);
+}
+
+namespace {
+// x rounded down to a float, so that a stored bound stays a bound.
+float down(double x) {
+  if (!(x < kInf)) return std::numeric_limits<float>::infinity();
+  float f = static_cast<float>(x);
+  if (static_cast<double>(f) > x) f = std::nextafter(f, -std::numeric_limits<float>::infinity());
+  return f;
+}
+}  // namespace
+
+void StretchCost::backward() {
+  const std::size_t L = units_ + 1;
+  const std::size_t per_instant = vs_ * as_ * L;
+  free_.assign(instants_ * per_instant, std::numeric_limits<float>::infinity());
+  none_.assign(instants_ * per_instant, std::numeric_limits<float>::infinity());
+  std::vector<double> wf(L), wn(L), ends(L);
+  for (std::size_t q = instants_; q-- > 0;) {
+    for (int vi = 0; vi <= v_top_; ++vi) {
+      for (int ai = a_bottom_; ai <= a_top_; ++ai) {
+        commands(q, vi, ai, wf, wn);
+        if (braking_) {
+          switches(q, vi, ai, ends);
+          for (std::size_t l = 0; l < L; ++l) wf[l] = std::min(wf[l], ends[l]);
+        }
+        const std::size_t at = row(q, vi, ai);
+        for (std::size_t l = 0; l < L; ++l) {
+          free_[at + l] = down(wf[l]);
+          none_[at + l] = down(wn[l]);
+        }
+      }
+    }
+  }
+}
+
+void StretchCost::commands(std::size_t q, int vi, int ai, std::vector<double>& wf, std::vector<double>& wn) const {
+  const std::size_t L = units_ + 1;
+  const double h = dt_ / kSub, t0 = static_cast<double>(q) * dt_, v = vi * dv_;
+  const bool last = q + 1 >= instants_;
+  const int rest_a = std::max(std::min(0, a_top_), a_bottom_);
+  std::fill(wf.begin(), wf.end(), kInf);
+  std::fill(wn.begin(), wn.end(), kInf);
+  if (vi == 0) wf[0] = wn[0] = 0.0;  // at rest: a stretch may end here
+  std::array<double, kSub + 1> cum{};
+  // Then the interval to the next instant with each command, or a halt in it.
+  auto then = [&](std::size_t next, std::size_t covered, double cost) {
+    for (std::size_t l = 0; l < L; ++l) {
+      const std::size_t left = l > covered ? l - covered : 0;
+      wf[l] = std::min(wf[l], cost + free_[next + left]);
+      wn[l] = std::min(wn[l], cost + none_[next + left]);
+    }
+  };
+  for (int step = -1; step <= 1; ++step) {
+    const int nai = ai + step;
+    const int nvi = vi + nai;
+    if (nai < a_bottom_ || nai > a_top_ || nvi > v_top_) continue;
+    const double na = nai * c_;
+    // The interval's cost up to each sub-step (speeds below 0 count as rest).
+    for (int i = 0; i < kSub; ++i) {
+      const double ta = i * h, tb = (i + 1) * h;
+      const double lo = std::max(0.0, std::min(v + na * ta, v + na * tb));
+      cum[static_cast<std::size_t>(i) + 1] = cum[static_cast<std::size_t>(i)] + rate_at(t0 + ta, lo) * h;
+    }
+    if (nvi < 0 || (nvi == 0 && nai <= 0 && vi > 0)) {
+      // At rest within the interval or at its end: a halt. It ends the
+      // stretch (the cost up to the last sub-step boundary before the
+      // stop), or the stretch goes on from rest at the next instant.
+      const double stop = nai < 0 ? std::min(dt_, -v / na) : dt_;
+      const double nd = v * stop + 0.5 * na * stop * stop;
+      const std::size_t upto = static_cast<std::size_t>(std::min(kSub, static_cast<int>(std::floor(stop / h + kEps))));
+      const std::size_t covered = std::min(units_, static_cast<std::size_t>(std::floor(std::max(0.0, nd) / unit_ + kEps)));
+      for (std::size_t l = 0; l <= covered; ++l) {
+        wf[l] = std::min(wf[l], cum[upto]);
+        wn[l] = std::min(wn[l], cum[upto]);
+      }
+      if (!last && std::isfinite(cum[kSub])) then(row(q + 1, 0, rest_a), covered, cum[kSub]);
+      continue;
+    }
+    if (!last && std::isfinite(cum[kSub])) then(row(q + 1, nvi, nai), static_cast<std::size_t>(2 * vi + nai), cum[kSub]);
+  }
+}
+
+void StretchCost::switches(std::size_t q, int vi, int ai, std::vector<double>& ends) const {
+  // The switch into braking within a sub-step of this interval, with any
+  // command applied now: the interval's cost up to the sub-step's start,
+  // then braking from its lowest speed; progress at most that by its end
+  // plus braking from its highest speed.
+  const double t0 = static_cast<double>(q) * dt_, v = vi * dv_;
+  std::fill(ends.begin(), ends.end(), kInf);
+  for (int step = -1; step <= 1; ++step) {
+    const int nai = ai + step;
+    if (nai < a_bottom_ || nai > a_top_) continue;
+    const double na = nai * c_;
+    // Up to the stop, and no faster than v_max (the constraint).
+    const double span = na < 0 ? std::min(dt_, -v / na) : na > 0 ? std::min(dt_, (v_max_ - v) / na) : dt_;
+    if (!(span > 0)) continue;
+    double before = 0.0;  // the interval's cost up to ta, by sub-steps of span / kSub
+    for (int i = 0; i < kSub; ++i) {
+      const double ta = span * i / kSub, tb = span * (i + 1) / kSub;
+      const double va = std::max(0.0, v + na * ta), vb = std::max(0.0, v + na * tb);
+      const double lo = std::min(va, vb), hi = std::max(va, vb);
+      const double b = brake(t0 + ta, lo);
+      if (!std::isfinite(b)) break;
+      const double far = v * tb + 0.5 * std::max(0.0, na) * tb * tb + braking_distance(hi, jerk_);
+      const std::size_t covered = std::min(units_, static_cast<std::size_t>(std::floor(far / unit_ + kEps)));
+      ends[covered] = std::min(ends[covered], before + b);
+      before += rate_at(t0 + ta, lo) * (tb - ta);
+    }
+  }
+  for (std::size_t l = ends.size() - 1; l-- > 0;) ends[l] = std::min(ends[l], ends[l + 1]);
+}
+
+void StretchCost::table(std::size_t q, int vi, int ai, double need, bool must_brake, std::vector<double>& out) const {
+  out.assign(cells_, kInf);
+  if (q >= instants_) return;
+  const std::size_t at = row(q, vi, ai);
+  const std::size_t from = static_cast<std::size_t>(std::clamp(std::floor(need / unit_ + kEps), 0.0, static_cast<double>(units_)));
+  for (std::size_t j = 0; j < cells_; ++j) {
+    // Covering j cells covers at least l units (rounded down).
+    const std::size_t l = std::min(units_, static_cast<std::size_t>(std::floor(static_cast<double>(j) * cell_ / unit_ + kEps)));
+    double w = free_[at + std::max(l, from)];
+    if (!must_brake) w = std::min(w, static_cast<double>(none_[at + l]));
+    out[j] = w;
+  }
+}
+
+void StretchCost::from_rest(double time, double need, bool must_brake, std::vector<double>& out) const {
+  const double at = std::ceil(std::max(0.0, time) / dt_ - kEps);
+  if (!usable_ || at >= static_cast<double>(instants_)) {
+    out.assign(cells_, kInf);
+    return;
+  }
+  table(static_cast<std::size_t>(at), 0, std::max(std::min(0, a_top_), a_bottom_), need, must_brake, out);
+}
+
+bool StretchCost::current(const core::State& s, double now, double need, bool must_brake,
+                          std::vector<double>& out) const {
+  if (!usable_) return false;
+  const KinematicChain& chain = kin_.chain();
+  const double v = s.values[chain.speed.index()], a = s.values[chain.accel.index()];
+  for (core::AtomId m : chain.jerk_modes) {
+    if (!s.atoms[m.index()]) continue;
+    if (!chain.jerk_exact) return false;
+    // The exact braking: one ending.
+    out.assign(cells_, kInf);
+    double far = 0.0;
+    if (v > 0) {
+      const double t = (a + std::sqrt(a * a + 2.0 * jerk_ * v)) / jerk_;
+      far = (v * t + 0.5 * a * t * t - jerk_ * t * t * t / 6.0) * (1.0 + 1e-9) + 1e-9;
+    }
+    const double cost = braking_cost(now, v, a);
+    const std::size_t top = far / cell_ >= static_cast<double>(cells_ - 1) ? cells_ - 1
+                                                                         : static_cast<std::size_t>(std::floor(far / cell_));
+    for (std::size_t j = 0; j <= top; ++j) out[j] = cost;
+    return true;
+  }
+  const double vi = std::round(v / dv_), ai = std::round(a / c_);
+  const bool on = std::fabs(v - vi * dv_) <= 1e-6 * (1.0 + std::fabs(v)) && std::fabs(a - ai * c_) <= 1e-6 * (1.0 + std::fabs(a));
+  if (!on || vi < 0 || vi > v_top_ || ai < a_bottom_ || ai > a_top_) return false;
+  const double qi = std::round(now / dt_);
+  double q;
+  if (std::fabs(now - qi * dt_) <= 1e-6 * (1.0 + std::fabs(now))) q = qi;
+  else if (vi == 0 && ai == 0) q = std::ceil(now / dt_);  // at rest: nothing moves before the next command
+  else return false;
+  table(static_cast<std::size_t>(std::max(0.0, q)), static_cast<int>(vi), static_cast<int>(ai), need, must_brake, out);
+  return true;
+}
+
+}  // namespace pddl::planner

@@ -1,0 +1,127 @@
+// [TrajectoryCost] A lower bound on what one stretch costs, from the speed
+// profiles the command lattice allows, each second costed at its own time.
+//
+// The ordered bound (stretch_schedule.h) costs a stretch by lines under the
+// metric's rate, R >= alpha + gamma rho, one line for the whole stretch, and
+// places its progress as early as the speed envelope allows. A real stretch
+// spends seconds at low speed (speeding up, braking) where the line tangent
+// at cruising speed is far below R, and its last seconds come late, where
+// every rate is dearer. This bound follows the speed instead.
+//
+// Per slice k of time, H_k is the lower convex hull of (0, the least rate
+// of any mode) and (largest rho, least rate) of every piece where x
+// progresses (progress_bound.h builds it): R >= H_k(rho) in every state of
+// the slice, and H_k is non-decreasing in rho (it starts at the least
+// rate). Sampled at speeds g * delta and made non-decreasing in time by
+// suffix minima, H_k(v) >= Hs[k][floor(v / delta)].
+//
+// On the command lattice (kinematic_bound.h) a stretch is a sequence of
+// intervals between decision instants, each with a in {a - c, a, a + c}
+// and v linear, ended by a halt, by reaching rest at an instant, or by the
+// switch into the braking mode (a := 0, a' = -jerk) at any moment. A
+// dynamic program backwards over the instants gives, for every instant q,
+// lattice point (v, a) and progress l still to cover (in lattice units
+// c dt^2 / 2, rounded down), the least cost W_q(v, a, l) of coming to rest
+// having covered at least l. Each interval costs at least the sum over its
+// sub-steps of Hs at the sub-step's start slice and its lowest speed; a
+// braking switch in a sub-step costs the interval up to the sub-step's start
+// plus the braking from the sub-step's lowest speed from then on (B,
+// monotone in both), and covers at most the progress by the sub-step's end
+// plus the braking from its highest speed. Every real stretch is one of
+// these paths, so W bounds its cost.
+//
+// Braking is entered by an effect that needs the companion y (s, the
+// distance since the last cooling) at least K (the rover: max-distance, s
+// >= d-max). Within a stretch y grows with the progress, so a stretch that
+// brakes has covered at least `need` = K - y0 by then. Two tables: Wn, no
+// braking at all, and Wf, braking at any moment; a stretch covering l costs
+// at least min(Wn(l), Wf(max(l, need))). A stretch followed by a dwell that
+// only a braking mode leads into (the rover's arrest needs braking) costs
+// at least Wf(max(l, need)).
+//
+// Decoupling: the parts after a stretch start no earlier than its least
+// time (stretch_schedule.h); this bound is for the stretch's own cost. Both
+// are lower bounds of the same plan, so their sum is one.
+#pragma once
+
+#include <utility>
+#include <vector>
+
+#include "core/task/state.h"
+#include "core/task/task.h"
+#include "planner/analysis/dwell_landmark.h"
+#include "planner/heuristics/kinematic_bound.h"
+
+namespace pddl::planner {
+
+// The hull per slice: (rho, least R) vertices, rho ascending.
+using RateHull = std::vector<std::pair<double, double>>;
+
+// What the task says of when braking can start and what follows it
+// (progress_bound.cc reads them off; the defaults assume nothing).
+struct BrakingEntry {
+  bool known = false;         // every effect entering a braking mode needs y >= threshold
+  core::NumVarId companion;   // y
+  double threshold = 0.0;     // K
+  double after_reset = 0.0;   // the largest value a reset gives y
+  bool dwell_after_braking = false;  // only a braking mode leads into the dwell
+};
+
+// Reads it off the task for the chain's braking modes and the landmark's
+// companion and dwell: every effect that adds a braking mode needs y >= K
+// (K the least such over them), and y changes discretely only by resets to
+// constants; whether only effects that need a braking mode enter the dwell.
+BrakingEntry read_braking_entry(const core::Task& task, const KinematicChain& chain, const DwellLandmark& landmark);
+
+class StretchCost {
+ public:
+  // width: the slices' width (slice k is [k width, (k + 1) width)); hulls:
+  // one per slice; tables hold `cells` entries of `cell` progress each.
+  StretchCost(const KinematicBound& kinematics, double width, const std::vector<RateHull>& hulls, double cell,
+              std::size_t cells);
+
+  bool usable() const { return usable_; }
+  // Entry i of `out`: the least cost of a stretch from rest whose first
+  // command comes at the first decision instant at or after `time`,
+  // covering at least i cells, braking only after `need` of progress, and
+  // braking if `must_brake`; +inf where none does before the deadline.
+  void from_rest(double time, double need, bool must_brake, std::vector<double>& out) const;
+  // The same for the current stretch from state s at time now. False where
+  // s is neither on the lattice at a decision instant, at rest between two,
+  // nor in the exactly known braking.
+  bool current(const core::State& s, double now, double need, bool must_brake, std::vector<double>& out) const;
+
+ private:
+  double rate(std::size_t slice, double v) const;  // Hs
+  double rate_at(double t, double v) const;        // Hs at the slice holding t (+inf past the last)
+  double braking_cost(double t, double v, double a) const;  // exact braking from (v, a) at t to rest
+  double brake(double t, double v) const;                   // B: braking from v, switched at t
+  void backward();
+  // W_q(v, a, .) by a command (or a halt) in the interval from instant q,
+  // from W_{q+1}; switches: the braking endings that interval allows, per
+  // progress covered (at least).
+  void commands(std::size_t q, int vi, int ai, std::vector<double>& wf, std::vector<double>& wn) const;
+  void switches(std::size_t q, int vi, int ai, std::vector<double>& ends) const;
+  std::size_t row(std::size_t q, int vi, int ai) const {
+    return ((q * vs_ + static_cast<std::size_t>(vi)) * as_ + static_cast<std::size_t>(ai - a_bottom_)) * (units_ + 1);
+  }
+  void table(std::size_t q, int vi, int ai, double need, bool must_brake, std::vector<double>& out) const;
+
+  const KinematicBound& kin_;
+  bool usable_ = false;
+  double width_ = 0.0, dt_ = 0.0, c_ = 0.0, dv_ = 0.0, unit_ = 0.0, jerk_ = 0.0, v_max_ = 0.0;
+  int v_top_ = 0, a_bottom_ = 0, a_top_ = 0;
+  std::size_t vs_ = 0, as_ = 0;
+  bool braking_ = false;
+  std::size_t slices_ = 0, instants_ = 0, units_ = 0;  // units_: the largest l (the tables' last cell)
+  double cell_ = 0.0;
+  std::size_t cells_ = 0;
+  double delta_ = 0.0;                // speed grid of Hs
+  std::size_t grid_ = 0;              // speeds per slice in Hs
+  std::vector<double> hs_;            // [slice * grid_ + g]
+  std::vector<double> brake_;         // [slice * grid_ + g]: braking from speed g * delta at the slice's start
+  // W: [row(q, v, a) + l], rounded down to float.
+  std::vector<float> free_, none_;
+};
+
+}  // namespace pddl::planner

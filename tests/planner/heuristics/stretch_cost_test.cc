@@ -1,0 +1,196 @@
+// [TrajectoryCost] (planner/heuristics/stretch_cost.h) on the rover: the
+// least cost of a stretch the tables give is never more than the exactly
+// integrated cost of any of the rover's command sequences, from rest and
+// from moving lattice points, ended by a halt or by braking; and close to
+// one of them. The braking entry is read off the task as it should be.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <vector>
+
+#include "planner/heuristics/stretch_cost.h"
+#include "tests/planner/cart.h"
+#include "tests/planner/heuristics/chain_of.h"
+
+namespace pddl::planner::testing {
+namespace {
+
+// The rover's cost rate (MODEL.md): (gs + engine-power(v, a))^2 / (t-max - t).
+double engine(double v, double a) {
+  const double V = v / 100.0, A = a / 100.0;
+  return (0.5 * 0.1 * V * V * 1.0 * 1.0 + 71.73 * (3.8 * 0.8 + A)) * V;
+}
+double rate(double v, double a, double t) {
+  const double p = 25.0 + engine(v, a);
+  return p * p / (60.0 - t);
+}
+// Composite Simpson over [t, t + span] of the rate along v(u), a(u).
+double integrate(const std::function<double(double)>& v, const std::function<double(double)>& a, double t,
+                 double span) {
+  const int n = 64;
+  const double h = span / n;
+  double sum = 0.0;
+  for (int i = 0; i <= n; ++i) {
+    const double u = i * h;
+    const double w = i == 0 || i == n ? 1.0 : i % 2 ? 4.0 : 2.0;
+    sum += w * rate(std::max(0.0, v(u)), a(u), t + u);
+  }
+  return sum * h / 3.0;
+}
+
+// Per slice of 0.25 s up to t-max = 60, a lower bound on the rate at speed
+// v: a >= -6 (the box) and t no earlier than the slice. It is convex and
+// increasing in v; the vertices (v_{i+1}, f(v_i)) stay under it.
+std::vector<RateHull> rover_hulls() {
+  std::vector<RateHull> out;
+  for (int k = 0; k < 240; ++k) {
+    RateHull h{{0.0, rate(0.0, -6.0, 0.25 * k)}};
+    for (int i = 0; i < 1000; ++i) h.emplace_back(0.01 * (i + 1), rate(0.01 * i, -6.0, 0.25 * k));
+    out.push_back(std::move(h));
+  }
+  return out;
+}
+
+struct Ending {
+  double length, cost;
+  bool braked;
+};
+
+// Every command sequence from (v, a) at time t, depth seconds deep: a
+// changes by at most 1.5 per second within [-4.5, 4.5], v stays within
+// [0, 10]; a halt stops the rover when v reaches 0 while a < 0, and at any
+// instant and half-way through any second the rover may switch into
+// braking (a := 0, a' = -1.5) to rest. Costs exactly integrated.
+void enumerate(double v, double a, double d, double t, double cost, int depth, std::vector<Ending>& out) {
+  auto brake_from = [&](double v0, double d0, double t0, double c0) {
+    if (v0 <= 0) return;
+    const double stop = std::sqrt(2.0 * v0 / 1.5);
+    const double c = integrate([&](double u) { return v0 - 0.75 * u * u; }, [&](double u) { return -1.5 * u; }, t0, stop);
+    out.push_back({d0 + v0 * stop - 0.25 * stop * stop * stop, c0 + c, true});
+  };
+  brake_from(v, d, t, cost);
+  if (depth == 0) return;
+  for (double step : {-1.5, 0.0, 1.5}) {
+    const double na = a + step;
+    if (na > 4.5 + 1e-9 || na < -4.5 - 1e-9) continue;
+    auto speed = [&](double u) { return v + na * u; };
+    auto accel = [&](double) { return na; };
+    if (na < 0 && v + na <= 0) {  // stops within this second: a halt
+      const double stop = -v / na;
+      if (stop > 0) out.push_back({d + v * stop + 0.5 * na * stop * stop, cost + integrate(speed, accel, t, stop), false});
+      continue;
+    }
+    const double nv = v + na;
+    if (nv > 9.0 + 1e-9) continue;  // 10.5 and more break v <= 10 within the second
+    if (v + 0.5 * na <= 10.0) brake_from(v + 0.5 * na, d + 0.5 * v + 0.125 * na, t + 0.5, cost + integrate(speed, accel, t, 0.5));
+    enumerate(nv, na, d + v + 0.5 * na, t + 1.0, cost + integrate(speed, accel, t, 1.0), depth - 1, out);
+  }
+}
+
+struct RoverTables {
+  core::Task task = load_rover("rover-problem.pddl");
+  KinematicBound kin = rover_bound(task);
+  static constexpr double kCell = 0.5;
+  static constexpr std::size_t kCells = 321;  // 160 cm
+  StretchCost cost{kin, 0.25, rover_hulls(), kCell, kCells};
+};
+
+std::size_t cell_of(double length) {
+  return std::min(RoverTables::kCells - 1, static_cast<std::size_t>(std::floor(length / RoverTables::kCell)));
+}
+
+TEST(StretchCost, NoStretchFromRestCostsLessThanItsTable) {
+  RoverTables s;
+  ASSERT_TRUE(s.cost.usable());
+  for (double t0 : {0.0, 26.0}) {
+    std::vector<Ending> ends;
+    enumerate(0.0, 0.0, 0.0, t0, 0.0, 11, ends);
+    ASSERT_GT(ends.size(), 10000u);
+    std::vector<double> any, braked, none;
+    s.cost.from_rest(t0, 0.0, false, any);        // braking at any moment
+    s.cost.from_rest(t0, 0.0, true, braked);      // it must brake
+    s.cost.from_rest(t0, 1e9, false, none);       // it never brakes
+    double tightest = 1e9;
+    for (const Ending& e : ends) {
+      const std::size_t j = cell_of(e.length);
+      EXPECT_LE(any[j], e.cost + 1e-6) << t0 << " s, " << e.length << " cm";
+      if (e.braked) EXPECT_LE(braked[j], e.cost + 1e-6) << t0 << " s, " << e.length << " cm";
+      else EXPECT_LE(none[j], e.cost + 1e-6) << t0 << " s, " << e.length << " cm";
+      if (!e.braked && e.length > 20) tightest = std::min(tightest, (e.cost - none[j]) / e.cost);
+    }
+    // Close to some halting sequence (the sub-steps, the speed grid and the
+    // a >= -6 box account for the rest).
+    EXPECT_LT(tightest, 0.03) << t0;
+  }
+}
+
+TEST(StretchCost, NoStretchFromAMovingLatticePointCostsLessThanItsTable) {
+  RoverTables s;
+  core::State st = initial(s.task);
+  st.atoms[atom(s.task, "stopped").index()] = false;
+  st.atoms[atom(s.task, "running").index()] = true;
+  const std::size_t v_at = var(s.task, "v").index(), a_at = var(s.task, "a").index();
+  int checked = 0;
+  for (int vi = 1; vi <= 6; ++vi)
+    for (int ai = -2; ai <= 2; ++ai) {
+      const double v = 1.5 * vi, a = 1.5 * ai;
+      if (v + a > 9.0 || v + a < 0.0) continue;
+      st.values[v_at] = v;
+      st.values[a_at] = a;
+      std::vector<double> table;
+      ASSERT_TRUE(s.cost.current(st, 10.0, 0.0, false, table));
+      std::vector<Ending> ends;
+      enumerate(v, a, 0.0, 10.0, 0.0, 6, ends);
+      for (const Ending& e : ends) {
+        EXPECT_LE(table[cell_of(e.length)], e.cost + 1e-6) << "v " << v << " a " << a << ", " << e.length << " cm";
+        ++checked;
+      }
+    }
+  EXPECT_GT(checked, 1000);
+  // Off an instant while moving: nothing is claimed.
+  std::vector<double> table;
+  st.values[v_at] = 4.5;
+  EXPECT_FALSE(s.cost.current(st, 10.5, 0.0, false, table));
+}
+
+TEST(StretchCost, TheBrakingEntryIsReadOffTheTask) {
+  core::Task rover = load_rover("rover-problem.pddl");
+  Found f = rover_chain(rover);
+  ASSERT_TRUE(f.chain && f.landmark);
+  BrakingEntry b = read_braking_entry(rover, *f.chain, *f.landmark);
+  EXPECT_TRUE(b.known);
+  EXPECT_DOUBLE_EQ(b.threshold, 130.0);  // max-distance: s >= d-max
+  EXPECT_DOUBLE_EQ(b.after_reset, 0.0);  // restart: s := 0
+  EXPECT_TRUE(b.dwell_after_braking);    // arrest needs braking
+
+  // The cart, and edits that take each fact away.
+  auto cart_entry = [](const std::string& domain) {
+    core::Task task = ground_or_fail(edited(edited(domain, "GOAL", "4"), "DEADLINE", "16"), kCartProblem);
+    Found g = chain_of(task, "x", "finish", "moving");
+    if (!g.chain || !g.landmark) throw std::runtime_error("no chain on the edited cart");
+    return read_braking_entry(task, *g.chain, *g.landmark);
+  };
+  BrakingEntry cart = cart_entry(kCartTemplate);
+  EXPECT_TRUE(cart.known);
+  EXPECT_DOUBLE_EQ(cart.threshold, 3.0);
+  EXPECT_TRUE(cart.dwell_after_braking);
+  // A brake the driver can pull at any distance: no threshold.
+  BrakingEntry anytime = cart_entry(edited(kCartTemplate, "(:action finish",
+                                           "(:action pull :parameters () :precondition (moving)\n"
+                                           "    :effect (and (not (moving)) (braking) (assign (a) 0)))\n"
+                                           "  (:action finish"));
+  EXPECT_FALSE(anytime.known);
+  // Cooling entered from rest in the moving mode too: a stretch before a
+  // dwell need not brake.
+  BrakingEntry halted = cart_entry(edited(kCartTemplate, "(:event cooled",
+                                          "(:event stall :parameters () :precondition (and (moving) (<= (v) 0) (>= (s) 3))\n"
+                                          "    :effect (and (not (moving)) (cooling) (assign (v) 0) (assign (a) 0) (assign (tc) 0)))\n"
+                                          "  (:event cooled"));
+  EXPECT_TRUE(halted.known);
+  EXPECT_FALSE(halted.dwell_after_braking);
+}
+
+}  // namespace
+}  // namespace pddl::planner::testing
