@@ -17,8 +17,9 @@ constexpr double kEps = 1e-9;
 constexpr int kSub = 8;                 // sub-steps per interval (and braking switch samples)
 constexpr int kBrakeSub = 32;           // sub-steps of a braking phase
 constexpr std::size_t kGrid = 128;      // speeds of Hs per slice
-// Entries of each of the two tables W (floats): 2^25, 128 MB each.
-constexpr double kMaxEntries = static_cast<double>(1 << 25);
+// Entries of each table W (floats): 2^26, 256 MB each (the 100 m rover
+// needs 35 M).
+constexpr double kMaxEntries = static_cast<double>(1 << 26);
 
 // H at rho: the hull through its vertices, flat beyond the last (no state
 // is faster than the largest rho of any piece).
@@ -84,8 +85,8 @@ BrakingEntry read_braking_entry(const core::Task& task, const KinematicChain& ch
 }
 
 StretchCost::StretchCost(const KinematicBound& kinematics, double width, const std::vector<RateHull>& hulls,
-                         double cell, std::size_t cells)
-    : kin_(kinematics), width_(width), cell_(cell), cells_(cells) {
+                         double cell, std::size_t cells, const BrakingEntry& braking)
+    : kin_(kinematics), width_(width), cell_(cell), cells_(cells), braking_entry_(braking) {
   const KinematicChain& chain = kin_.chain();
   dt_ = kin_.step();
   c_ = chain.step_up;
@@ -181,42 +182,48 @@ float down(double x) {
 void StretchCost::backward() {
   const std::size_t L = units_ + 1;
   const std::size_t per_instant = vs_ * as_ * L;
-  free_.assign(instants_ * per_instant, std::numeric_limits<float>::infinity());
-  none_.assign(instants_ * per_instant, std::numeric_limits<float>::infinity());
-  std::vector<double> wf(L), wn(L), ends(L);
+  // A stretch a dwell follows and may halt: kHalt; otherwise it is unused.
+  const bool halts_mid = !(braking_entry_.known && braking_entry_.dwell_after_braking);
+  for (std::size_t k = 0; k < kTables; ++k) {
+    w_[k].clear();
+    if (k != kHalt || halts_mid) w_[k].assign(instants_ * per_instant, std::numeric_limits<float>::infinity());
+    scratch_[k].assign(L, kInf);
+  }
+  std::vector<double> ends(L);
   for (std::size_t q = instants_; q-- > 0;) {
     for (int vi = 0; vi <= v_top_; ++vi) {
       for (int ai = a_bottom_; ai <= a_top_; ++ai) {
-        commands(q, vi, ai, wf, wn);
+        commands(q, vi, ai);
         if (braking_) {
           switches(q, vi, ai, ends);
-          for (std::size_t l = 0; l < L; ++l) wf[l] = std::min(wf[l], ends[l]);
+          for (std::size_t l = 0; l < L; ++l) scratch_[kFree][l] = std::min(scratch_[kFree][l], ends[l]);
         }
         const std::size_t at = row(q, vi, ai);
-        for (std::size_t l = 0; l < L; ++l) {
-          free_[at + l] = down(wf[l]);
-          none_[at + l] = down(wn[l]);
-        }
+        for (std::size_t k = 0; k < kTables; ++k)
+          if (!w_[k].empty())
+            for (std::size_t l = 0; l < L; ++l) w_[k][at + l] = down(scratch_[k][l]);
       }
     }
   }
 }
 
-void StretchCost::commands(std::size_t q, int vi, int ai, std::vector<double>& wf, std::vector<double>& wn) const {
+void StretchCost::commands(std::size_t q, int vi, int ai) {
   const std::size_t L = units_ + 1;
   const double h = dt_ / kSub, t0 = static_cast<double>(q) * dt_, v = vi * dv_;
   const bool last = q + 1 >= instants_;
   const int rest_a = std::max(std::min(0, a_top_), a_bottom_);
-  std::fill(wf.begin(), wf.end(), kInf);
-  std::fill(wn.begin(), wn.end(), kInf);
-  if (vi == 0) wf[0] = wn[0] = 0.0;  // at rest: a stretch may end here
+  for (std::size_t k = 0; k < kTables; ++k) {
+    std::fill(scratch_[k].begin(), scratch_[k].end(), kInf);
+    if (vi == 0) scratch_[k][0] = 0.0;  // at rest at an instant: a stretch may end here
+  }
   std::array<double, kSub + 1> cum{};
   // Then the interval to the next instant with each command, or a halt in it.
   auto then = [&](std::size_t next, std::size_t covered, double cost) {
-    for (std::size_t l = 0; l < L; ++l) {
-      const std::size_t left = l > covered ? l - covered : 0;
-      wf[l] = std::min(wf[l], cost + free_[next + left]);
-      wn[l] = std::min(wn[l], cost + none_[next + left]);
+    for (std::size_t k = 0; k < kTables; ++k) {
+      if (w_[k].empty()) continue;
+      std::vector<double>& w = scratch_[k];
+      const float* after = &w_[k][next];
+      for (std::size_t l = 0; l < L; ++l) w[l] = std::min(w[l], cost + after[l > covered ? l - covered : 0]);
     }
   };
   for (int step = -1; step <= 1; ++step) {
@@ -232,15 +239,17 @@ void StretchCost::commands(std::size_t q, int vi, int ai, std::vector<double>& w
     }
     if (nvi < 0 || (nvi == 0 && nai <= 0 && vi > 0)) {
       // At rest within the interval or at its end: a halt. It ends the
-      // stretch (the cost up to the last sub-step boundary before the
-      // stop), or the stretch goes on from rest at the next instant.
+      // stretch (the cost up to the last sub-step boundary before the stop,
+      // or, before the goal, the whole interval: the rest at rest), or the
+      // stretch goes on from rest at the next instant.
       const double stop = nai < 0 ? std::min(dt_, -v / na) : dt_;
       const double nd = v * stop + 0.5 * na * stop * stop;
       const std::size_t upto = static_cast<std::size_t>(std::min(kSub, static_cast<int>(std::floor(stop / h + kEps))));
       const std::size_t covered = std::min(units_, static_cast<std::size_t>(std::floor(std::max(0.0, nd) / unit_ + kEps)));
       for (std::size_t l = 0; l <= covered; ++l) {
-        wf[l] = std::min(wf[l], cum[upto]);
-        wn[l] = std::min(wn[l], cum[upto]);
+        scratch_[kFree][l] = std::min(scratch_[kFree][l], cum[upto]);
+        scratch_[kHalt][l] = std::min(scratch_[kHalt][l], cum[upto]);
+        scratch_[kInstant][l] = std::min(scratch_[kInstant][l], cum[kSub]);
       }
       if (!last && std::isfinite(cum[kSub])) then(row(q + 1, 0, rest_a), covered, cum[kSub]);
       continue;
@@ -279,31 +288,35 @@ void StretchCost::switches(std::size_t q, int vi, int ai, std::vector<double>& e
   for (std::size_t l = ends.size() - 1; l-- > 0;) ends[l] = std::min(ends[l], ends[l + 1]);
 }
 
-void StretchCost::table(std::size_t q, int vi, int ai, double need, bool must_brake, std::vector<double>& out) const {
+void StretchCost::table(std::size_t q, int vi, int ai, double need, After next, std::vector<double>& out) const {
   out.assign(cells_, kInf);
   if (q >= instants_) return;
   const std::size_t at = row(q, vi, ai);
   const std::size_t from = static_cast<std::size_t>(std::clamp(std::floor(need / unit_ + kEps), 0.0, static_cast<double>(units_)));
+  // Braking only once `need` is covered; before a dwell only braking leads
+  // into, nothing but braking.
+  const bool must_brake = next == After::kDwell && braking_entry_.known && braking_entry_.dwell_after_braking;
+  const std::vector<float>* halting = next == After::kGoal ? &w_[kInstant] : must_brake ? nullptr : &w_[kHalt];
   for (std::size_t j = 0; j < cells_; ++j) {
     // Covering j cells covers at least l units (rounded down).
     const std::size_t l = std::min(units_, static_cast<std::size_t>(std::floor(static_cast<double>(j) * cell_ / unit_ + kEps)));
-    double w = free_[at + std::max(l, from)];
-    if (!must_brake) w = std::min(w, static_cast<double>(none_[at + l]));
+    double w = w_[kFree][at + std::max(l, from)];
+    if (halting) w = std::min(w, static_cast<double>((*halting)[at + l]));
     out[j] = w;
   }
 }
 
-void StretchCost::from_rest(double time, double need, bool must_brake, std::vector<double>& out) const {
+void StretchCost::from_rest(double time, After next, std::vector<double>& out) const {
   const double at = std::ceil(std::max(0.0, time) / dt_ - kEps);
   if (!usable_ || at >= static_cast<double>(instants_)) {
     out.assign(cells_, kInf);
     return;
   }
-  table(static_cast<std::size_t>(at), 0, std::max(std::min(0, a_top_), a_bottom_), need, must_brake, out);
+  const double need = braking_entry_.known ? braking_entry_.threshold - braking_entry_.after_reset : 0.0;
+  table(static_cast<std::size_t>(at), 0, std::max(std::min(0, a_top_), a_bottom_), need, next, out);
 }
 
-bool StretchCost::current(const core::State& s, double now, double need, bool must_brake,
-                          std::vector<double>& out) const {
+bool StretchCost::current(const core::State& s, double now, After next, std::vector<double>& out) const {
   if (!usable_) return false;
   const KinematicChain& chain = kin_.chain();
   const double v = s.values[chain.speed.index()], a = s.values[chain.accel.index()];
@@ -331,7 +344,8 @@ bool StretchCost::current(const core::State& s, double now, double need, bool mu
   if (std::fabs(now - qi * dt_) <= 1e-6 * (1.0 + std::fabs(now))) q = qi;
   else if (vi == 0 && ai == 0) q = std::ceil(now / dt_);  // at rest: nothing moves before the next command
   else return false;
-  table(static_cast<std::size_t>(std::max(0.0, q)), static_cast<int>(vi), static_cast<int>(ai), need, must_brake, out);
+  const double need = braking_entry_.known ? braking_entry_.threshold - s.values[braking_entry_.companion.index()] : 0.0;
+  table(static_cast<std::size_t>(std::max(0.0, q)), static_cast<int>(vi), static_cast<int>(ai), need, next, out);
   return true;
 }
 

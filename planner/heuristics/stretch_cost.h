@@ -33,17 +33,21 @@
 // Braking is entered by an effect that needs the companion y (s, the
 // distance since the last cooling) at least K (the rover: max-distance, s
 // >= d-max). Within a stretch y grows with the progress, so a stretch that
-// brakes has covered at least `need` = K - y0 by then. Two tables: Wn, no
-// braking at all, and Wf, braking at any moment; a stretch covering l costs
-// at least min(Wn(l), Wf(max(l, need))). A stretch followed by a dwell that
-// only a braking mode leads into (the rover's arrest needs braking) costs
-// at least Wf(max(l, need)).
+// brakes has covered at least `need` = K - y0 by then. Tables: Wf brakes at
+// any moment; Wh never brakes and ends where it halts; Wi never brakes and,
+// since the goal's achiever is an action, lasts to the decision instant at
+// or after its halt (at rest, at no less than H(0), the least rate of any
+// state). A stretch covering l costs at least min(Wi(l), Wf(max(l, need)))
+// before the goal and min(Wh(l), Wf(max(l, need))) before a dwell, or only
+// Wf(max(l, need)) when only a braking mode leads into the dwell (the
+// rover's arrest needs braking; Wh is then not kept).
 //
 // Decoupling: the parts after a stretch start no earlier than its least
 // time (stretch_schedule.h); this bound is for the stretch's own cost. Both
 // are lower bounds of the same plan, so their sum is one.
 #pragma once
 
+#include <array>
 #include <utility>
 #include <vector>
 
@@ -73,23 +77,27 @@ struct BrakingEntry {
 // constants; whether only effects that need a braking mode enter the dwell.
 BrakingEntry read_braking_entry(const core::Task& task, const KinematicChain& chain, const DwellLandmark& landmark);
 
+// What follows a stretch: the goal's achiever (an action, so at a decision
+// instant: a halt between two waits at rest for the next), or a dwell.
+enum class After { kGoal, kDwell };
+
 class StretchCost {
  public:
   // width: the slices' width (slice k is [k width, (k + 1) width)); hulls:
   // one per slice; tables hold `cells` entries of `cell` progress each.
   StretchCost(const KinematicBound& kinematics, double width, const std::vector<RateHull>& hulls, double cell,
-              std::size_t cells);
+              std::size_t cells, const BrakingEntry& braking);
 
   bool usable() const { return usable_; }
   // Entry i of `out`: the least cost of a stretch from rest whose first
-  // command comes at the first decision instant at or after `time`,
-  // covering at least i cells, braking only after `need` of progress, and
-  // braking if `must_brake`; +inf where none does before the deadline.
-  void from_rest(double time, double need, bool must_brake, std::vector<double>& out) const;
+  // command comes at the first decision instant at or after `time`, after
+  // a reset, covering at least i cells, followed by `next`; +inf where none
+  // does before the deadline.
+  void from_rest(double time, After next, std::vector<double>& out) const;
   // The same for the current stretch from state s at time now. False where
   // s is neither on the lattice at a decision instant, at rest between two,
   // nor in the exactly known braking.
-  bool current(const core::State& s, double now, double need, bool must_brake, std::vector<double>& out) const;
+  bool current(const core::State& s, double now, After next, std::vector<double>& out) const;
 
  private:
   double rate(std::size_t slice, double v) const;  // Hs
@@ -97,15 +105,15 @@ class StretchCost {
   double braking_cost(double t, double v, double a) const;  // exact braking from (v, a) at t to rest
   double brake(double t, double v) const;                   // B: braking from v, switched at t
   void backward();
-  // W_q(v, a, .) by a command (or a halt) in the interval from instant q,
-  // from W_{q+1}; switches: the braking endings that interval allows, per
-  // progress covered (at least).
-  void commands(std::size_t q, int vi, int ai, std::vector<double>& wf, std::vector<double>& wn) const;
+  // W_q(v, a, .) into scratch_, by a command (or a halt) in the interval
+  // from instant q, from W_{q+1}; switches: the braking endings that
+  // interval allows, per progress covered (at least).
+  void commands(std::size_t q, int vi, int ai);
   void switches(std::size_t q, int vi, int ai, std::vector<double>& ends) const;
   std::size_t row(std::size_t q, int vi, int ai) const {
     return ((q * vs_ + static_cast<std::size_t>(vi)) * as_ + static_cast<std::size_t>(ai - a_bottom_)) * (units_ + 1);
   }
-  void table(std::size_t q, int vi, int ai, double need, bool must_brake, std::vector<double>& out) const;
+  void table(std::size_t q, int vi, int ai, double need, After next, std::vector<double>& out) const;
 
   const KinematicBound& kin_;
   bool usable_ = false;
@@ -120,8 +128,13 @@ class StretchCost {
   std::size_t grid_ = 0;              // speeds per slice in Hs
   std::vector<double> hs_;            // [slice * grid_ + g]
   std::vector<double> brake_;         // [slice * grid_ + g]: braking from speed g * delta at the slice's start
-  // W: [row(q, v, a) + l], rounded down to float.
-  std::vector<float> free_, none_;
+  // W: [row(q, v, a) + l], rounded down to float. kFree brakes at any
+  // moment; kHalt never brakes and ends where it halts; kInstant never
+  // brakes and lasts to the decision instant at or after its halt.
+  enum Table { kFree, kHalt, kInstant, kTables };
+  std::array<std::vector<float>, kTables> w_;
+  std::array<std::vector<double>, kTables> scratch_;  // of backward(): one row per table
+  BrakingEntry braking_entry_;
 };
 
 }  // namespace pddl::planner

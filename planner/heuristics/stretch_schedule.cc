@@ -100,19 +100,18 @@ void StretchSchedule::fill_costs() {
   const double w = rates_.width;
   cost_.assign(n * stretch_cells_, kInf);
   if (!rates_.hulls.empty() && kinematics_.on_lattice()) {
-    trajectory_.emplace(kinematics_, w, rates_.hulls, cell_, stretch_cells_);
+    trajectory_.emplace(kinematics_, w, rates_.hulls, cell_, stretch_cells_, braking_);
     if (!trajectory_->usable()) trajectory_.reset();
   }
   mid_cost_.assign(n * stretch_cells_, kInf);
-  const double rest_need = braking_.known ? braking_.threshold - braking_.after_reset : 0.0;
   std::vector<double> row;
   for (std::size_t s = 0; s < n; ++s) {
     stretch_costs(s, rest_env_, rest_time_, stretch_cells_, row, cell_, static_cast<double>(s) * w);
     std::vector<double> mid = row;
     if (trajectory_) {
-      trajectory_->from_rest(static_cast<double>(s) * w, rest_need, false, own_);
+      trajectory_->from_rest(static_cast<double>(s) * w, After::kGoal, own_);
       for (std::size_t i = 0; i < stretch_cells_; ++i) row[i] = std::max(row[i], own_[i]);
-      trajectory_->from_rest(static_cast<double>(s) * w, rest_need, braking_.dwell_after_braking, own_);
+      trajectory_->from_rest(static_cast<double>(s) * w, After::kDwell, own_);
       for (std::size_t i = 0; i < stretch_cells_; ++i) mid[i] = std::max(mid[i], own_[i]);
     }
     std::copy(row.begin(), row.end(), cost_.begin() + static_cast<std::ptrdiff_t>(s * stretch_cells_));
@@ -141,11 +140,8 @@ double StretchSchedule::stretch_then(std::size_t go, std::size_t r, std::size_t 
   return least;
 }
 
-bool StretchSchedule::current_own(const core::State& s, double now, bool must_brake) {
-  if (!trajectory_) return false;
-  // Progress the current stretch makes before it can brake.
-  const double need = braking_.known ? std::max(0.0, braking_.threshold - s.values[braking_.companion.index()]) : 0.0;
-  return trajectory_->current(s, now, need, must_brake, own_);
+bool StretchSchedule::current_own(const core::State& s, double now, After next) {
+  return trajectory_ && trajectory_->current(s, now, next, own_);
 }
 
 double StretchSchedule::dwell_cost(std::size_t start, double seconds) const {
@@ -260,7 +256,7 @@ double StretchSchedule::estimate(const core::State& s, double now, double progre
     for (std::size_t p = 0; p < picks; ++p) costs_[p] = std::max(costs_[p], stop_[1]);
   }
   // [TrajectoryCost] a candidate leaves progress for later: a dwell follows it.
-  if (current_own(s, now, braking_.dwell_after_braking))
+  if (current_own(s, now, After::kDwell))
     for (std::size_t p = 0; p < picks; ++p) costs_[p] = std::max(costs_[p], own_[std::min(p * kCurrentStep, own_.size() - 1)]);
   double least = kInf;
   for (std::size_t p = 0; p < picks; ++p) {
@@ -284,7 +280,7 @@ double StretchSchedule::estimate(const core::State& s, double now, double progre
       ends_.assign({0.0, t});
       stretch_costs(here, env, ends_, 2, costs_, std::max(progress, stop), now, until);  // lengths 0 and the progress
       c = costs_[1];
-      if (current_own(s, now, k >= 1 && braking_.dwell_after_braking))
+      if (current_own(s, now, k >= 1 ? After::kDwell : After::kGoal))
         c = std::max(c, own_[std::min(own_.size() - 1, static_cast<std::size_t>(std::floor(progress / cell_)))]);
     }
     if (std::isfinite(c)) least = std::min(least, c + later(k, here + static_cast<std::size_t>(std::floor(t / w)), 0));

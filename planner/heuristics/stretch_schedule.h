@@ -113,7 +113,7 @@ class StretchSchedule {
   std::vector<double> own_;  // scratch of estimate()
   void fill_costs();
   // [TrajectoryCost] of the current stretch from s into own_; false: none known.
-  bool current_own(const core::State& s, double now, bool must_brake);
+  bool current_own(const core::State& s, double now, After next);
 };
 
 }  // namespace pddl::planner

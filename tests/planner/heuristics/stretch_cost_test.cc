@@ -56,6 +56,7 @@ std::vector<RateHull> rover_hulls() {
 struct Ending {
   double length, cost;
   bool braked;
+  double waited = 0.0;  // a halt: the cost of waiting at rest for the next decision instant
 };
 
 // Every command sequence from (v, a) at time t, depth seconds deep: a
@@ -79,7 +80,11 @@ void enumerate(double v, double a, double d, double t, double cost, int depth, s
     auto accel = [&](double) { return na; };
     if (na < 0 && v + na <= 0) {  // stops within this second: a halt
       const double stop = -v / na;
-      if (stop > 0) out.push_back({d + v * stop + 0.5 * na * stop * stop, cost + integrate(speed, accel, t, stop), false});
+      if (stop > 0) {
+        const double c = cost + integrate(speed, accel, t, stop);
+        const double wait = integrate([](double) { return 0.0; }, [](double) { return 0.0; }, t + stop, 1.0 - stop);
+        out.push_back({d + v * stop + 0.5 * na * stop * stop, c, false, c + wait});
+      }
       continue;
     }
     const double nv = v + na;
@@ -89,12 +94,24 @@ void enumerate(double v, double a, double d, double t, double cost, int depth, s
   }
 }
 
+// The rover's kinematic bound with the test's hulls, and three readings
+// of the braking entry: none known; braking from the start and only
+// braking into the dwell; never braking.
 struct RoverTables {
   core::Task task = load_rover("rover-problem.pddl");
   KinematicBound kin = rover_bound(task);
   static constexpr double kCell = 0.5;
   static constexpr std::size_t kCells = 321;  // 160 cm
-  StretchCost cost{kin, 0.25, rover_hulls(), kCell, kCells};
+  static BrakingEntry entry(double threshold, bool only_braking) {
+    BrakingEntry b;
+    b.known = true;
+    b.threshold = threshold;
+    b.dwell_after_braking = only_braking;
+    return b;
+  }
+  StretchCost cost{kin, 0.25, rover_hulls(), kCell, kCells, BrakingEntry{}};
+  StretchCost braking{kin, 0.25, rover_hulls(), kCell, kCells, entry(0.0, true)};
+  StretchCost never{kin, 0.25, rover_hulls(), kCell, kCells, entry(1e9, false)};
 };
 
 std::size_t cell_of(double length) {
@@ -108,16 +125,22 @@ TEST(StretchCost, NoStretchFromRestCostsLessThanItsTable) {
     std::vector<Ending> ends;
     enumerate(0.0, 0.0, 0.0, t0, 0.0, 11, ends);
     ASSERT_GT(ends.size(), 10000u);
-    std::vector<double> any, braked, none;
-    s.cost.from_rest(t0, 0.0, false, any);        // braking at any moment
-    s.cost.from_rest(t0, 0.0, true, braked);      // it must brake
-    s.cost.from_rest(t0, 1e9, false, none);       // it never brakes
+    std::vector<double> any, goal, braked, none;
+    s.cost.from_rest(t0, After::kDwell, any);       // braking or halting, at any moment
+    s.cost.from_rest(t0, After::kGoal, goal);       // a halt waits for the next instant
+    s.braking.from_rest(t0, After::kDwell, braked);  // it must brake
+    s.never.from_rest(t0, After::kDwell, none);      // it never brakes
     double tightest = 1e9;
     for (const Ending& e : ends) {
       const std::size_t j = cell_of(e.length);
       EXPECT_LE(any[j], e.cost + 1e-6) << t0 << " s, " << e.length << " cm";
-      if (e.braked) EXPECT_LE(braked[j], e.cost + 1e-6) << t0 << " s, " << e.length << " cm";
-      else EXPECT_LE(none[j], e.cost + 1e-6) << t0 << " s, " << e.length << " cm";
+      if (e.braked) {
+        EXPECT_LE(braked[j], e.cost + 1e-6) << t0 << " s, " << e.length << " cm";
+        EXPECT_LE(goal[j], e.cost + 1e-6) << t0 << " s, " << e.length << " cm";
+      } else {
+        EXPECT_LE(none[j], e.cost + 1e-6) << t0 << " s, " << e.length << " cm";
+        EXPECT_LE(goal[j], e.waited + 1e-6) << t0 << " s, " << e.length << " cm";
+      }
       if (!e.braked && e.length > 20) tightest = std::min(tightest, (e.cost - none[j]) / e.cost);
     }
     // Close to some halting sequence (the sub-steps, the speed grid and the
@@ -140,7 +163,7 @@ TEST(StretchCost, NoStretchFromAMovingLatticePointCostsLessThanItsTable) {
       st.values[v_at] = v;
       st.values[a_at] = a;
       std::vector<double> table;
-      ASSERT_TRUE(s.cost.current(st, 10.0, 0.0, false, table));
+      ASSERT_TRUE(s.cost.current(st, 10.0, After::kDwell, table));
       std::vector<Ending> ends;
       enumerate(v, a, 0.0, 10.0, 0.0, 6, ends);
       for (const Ending& e : ends) {
@@ -152,7 +175,7 @@ TEST(StretchCost, NoStretchFromAMovingLatticePointCostsLessThanItsTable) {
   // Off an instant while moving: nothing is claimed.
   std::vector<double> table;
   st.values[v_at] = 4.5;
-  EXPECT_FALSE(s.cost.current(st, 10.5, 0.0, false, table));
+  EXPECT_FALSE(s.cost.current(st, 10.5, After::kDwell, table));
 }
 
 TEST(StretchCost, TheBrakingEntryIsReadOffTheTask) {
