@@ -113,6 +113,16 @@ KinematicBound::Endings KinematicBound::lattice_endings(int v_index, int a_index
   return out;
 }
 
+std::vector<double> KinematicBound::lattice_accels() const {
+  std::vector<double> out;
+  if (!lattice_) return out;
+  const double c = chain_.step_up;
+  const int a_bottom = static_cast<int>(std::ceil(chain_.a_lo / c - kEps));
+  const int a_top = static_cast<int>(std::floor(chain_.a_hi / c + kEps));
+  for (int i = a_bottom; i <= a_top; ++i) out.push_back(i * c);
+  return out;
+}
+
 KinematicBound::Endings KinematicBound::box_endings(double v0) const {
   const double up = std::max(0.0, chain_.a_hi), down = -chain_.a_lo;
   if (!(down > 0)) return {{0.0, kInf}};  // it can never slow down: nothing known

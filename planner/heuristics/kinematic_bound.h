@@ -87,6 +87,9 @@ class KinematicBound {
   // The command lattice holds (the header comment): the stretch tables come
   // from the dynamic program, not the box.
   bool on_lattice() const { return lattice_; }
+  // The accelerations of the lattice, a_lo to a_hi in command steps (empty
+  // off the lattice).
+  std::vector<double> lattice_accels() const;
   double grid() const { return grid_; }
   // Least time to cover `length` from rest to rest (tests).
   double rest_time(double length) const;

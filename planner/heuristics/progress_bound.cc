@@ -16,6 +16,7 @@ using core::Op;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr int kPieces = 512;
+constexpr int kAccelPieces = 128;  // per lattice acceleration (the trajectory cost's speed grid)
 
 constexpr double kSlice = 0.25;      // seconds per time slice
 constexpr std::size_t kMaxSlices = 4096;
@@ -82,6 +83,12 @@ double ProgressBound::in_order(std::size_t ci, std::size_t g, std::size_t k, con
         rates.gamma[j].push_back(sl.gamma[j]);
       }
       rates.hulls.push_back(sl.hull);
+      // Per acceleration of the command lattice: the rate is known more
+      // closely where the acceleration is known exactly.
+      std::vector<RateHull> per_accel;
+      for (double a : kin->lattice_accels())
+        per_accel.push_back(hull_with(fluents()[ci], g, sl, kin->chain().accel, a));
+      rates.accel_hulls.push_back(std::move(per_accel));
     }
     const double most = ach.kinematic_progress;
     const int pairs = static_cast<int>(std::ceil(most / lm->gain));
@@ -171,7 +178,7 @@ bool ProgressBound::must_hold(const Condition& cond, core::AtomId m, const Inter
 // metric rate R and the largest progress rate rho, into kappa, rho,
 // mode_rate and the (least R, largest rho) points of pieces_.
 void ProgressBound::piece_rates(const ProgressFluent& c, const IntervalContext& ctx,
-                                const std::vector<core::AtomId>& members, Slice& out) {
+                                const std::vector<core::AtomId>& members, Slice& out, int split_pieces) {
   std::int32_t split = -1;
   for (std::int32_t v : c.split_vars) {
     const Interval& b = box_[static_cast<std::size_t>(v)];
@@ -181,7 +188,7 @@ void ProgressBound::piece_rates(const ProgressFluent& c, const IntervalContext& 
     }
   }
   const Interval whole = split >= 0 ? box_[static_cast<std::size_t>(split)] : Interval{};
-  const int pieces = split >= 0 ? kPieces : 1;
+  const int pieces = split >= 0 ? split_pieces : 1;
   for (int k = 0; k < pieces; ++k) {
     if (split >= 0) {
       double w = (whole.hi - whole.lo) / pieces;
@@ -208,6 +215,7 @@ void ProgressBound::piece_rates(const ProgressFluent& c, const IntervalContext& 
       if (std::isnan(r_lo)) r_lo = 0.0;
       out.mode_rate[mi] = std::min(out.mode_rate[mi], std::max(0.0, r_lo));
       if (!(rho_hi > 0.0)) continue;  // no progress in this piece and mode
+      out.progresses[mi] = 1;
       pieces_.emplace_back(std::max(0.0, r_lo), rho_hi);
       out.rho = std::max(out.rho, rho_hi);
       double ratio = r_lo > 0.0 ? r_lo / rho_hi : 0.0;
@@ -279,10 +287,35 @@ ProgressBound::Slice ProgressBound::slice(const ProgressFluent& c, std::size_t g
   else members.push_back(core::AtomId());  // one pseudo-mode: nothing known
   out.kappa = kInf;
   out.mode_rate.assign(members.size(), kInf);
+  out.progresses.assign(members.size(), 0);
   pieces_.clear();
-  piece_rates(c, ctx, members, out);
+  piece_rates(c, ctx, members, out, kPieces);
   rate_lines(out);
   return out;
+}
+
+RateHull ProgressBound::hull_with(const ProgressFluent& c, std::size_t goal, const Slice& sl, core::NumVarId fixed,
+                                  double value) {
+  slice_box(goal, sl.t0, sl.t1);
+  box_[fixed.index()] = Interval::point(value);
+  IntervalContext ctx{box_, Interval::everything(), Interval::everything(), &task_.externals};
+  std::vector<core::AtomId> members;
+  if (modes_) {
+    for (std::size_t mi = 0; mi < modes_->size(); ++mi)
+      if (sl.progresses[mi]) members.push_back((*modes_)[mi]);
+  } else {
+    members.push_back(core::AtomId());
+  }
+  Slice out;
+  out.kappa = kInf;
+  out.mode_rate.assign(members.size(), kInf);
+  out.progresses.assign(members.size(), 0);
+  pieces_.clear();
+  piece_rates(c, ctx, members, out, kAccelPieces);
+  // The floor: the least rate of any mode, at any value of the fluent.
+  out.mode_rate.assign(1, *std::min_element(sl.mode_rate.begin(), sl.mode_rate.end()));
+  rate_lines(out);
+  return out.hull;
 }
 
 // Slices of absolute time from 0 to the achievers' deadline (or the

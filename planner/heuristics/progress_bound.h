@@ -66,6 +66,7 @@ class ProgressBound {
     double kappa = 0;                // least R / rho where rho can be > 0 (inf: no progress)
     double rho = 0;                  // largest rho
     std::vector<double> mode_rate;   // per member of modes_: least R
+    std::vector<char> progresses;    // per member of modes_: x may progress there
     // Lines under R: R >= alpha[j] + gamma[j] rho in every mode where x
     // progresses, and R >= alpha[j] in every mode (stretch_schedule.h).
     std::array<double, kLines> alpha{}, gamma{};
@@ -87,9 +88,13 @@ class ProgressBound {
 
   const std::vector<ProgressFluent>& fluents() const { return progress_.fluents; }
   Slice slice(const ProgressFluent& c, std::size_t goal, double t0, double t1);
+  // The hull of slice `sl` with fluent `fixed` held at `value` (per command
+  // lattice acceleration, stretch_cost.h): only the modes where x progressed
+  // in `sl` are evaluated again; the floor stays sl's.
+  RateHull hull_with(const ProgressFluent& c, std::size_t goal, const Slice& sl, core::NumVarId fixed, double value);
   void slice_box(std::size_t goal, double t0, double t1);
   void piece_rates(const ProgressFluent& c, const IntervalContext& ctx, const std::vector<core::AtomId>& members,
-                   Slice& out);
+                   Slice& out, int pieces);
   void rate_lines(Slice& out);
   Interval rate_of(const core::Process& p, core::NumVarId var, const IntervalContext& ctx);
   bool could_hold(const core::Condition& cond, core::AtomId m, const IntervalContext& ctx);

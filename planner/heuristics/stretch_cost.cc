@@ -21,19 +21,30 @@ constexpr std::size_t kGrid = 128;      // speeds of Hs per slice
 // needs 35 M).
 constexpr double kMaxEntries = static_cast<double>(1 << 26);
 
-// H at rho: the hull through its vertices, flat beyond the last (no state
-// is faster than the largest rho of any piece).
-double hull_at(const RateHull& hull, double rho) {
-  if (hull.empty()) return 0.0;
-  if (rho <= hull.front().first) return hull.front().second;
-  for (std::size_t i = 1; i < hull.size(); ++i) {
-    const auto& [x1, y1] = hull[i];
-    if (rho <= x1) {
-      const auto& [x0, y0] = hull[i - 1];
-      return x1 > x0 ? y0 + (y1 - y0) * (rho - x0) / (x1 - x0) : std::min(y0, y1);
+// H at rho = 0, step, 2 step, ... (count of them) into out: the hull through
+// its vertices (rho ascending), flat beyond the last (no state is faster
+// than the largest rho of any piece). One walk along the vertices.
+void sample_hull(const RateHull& hull, double step, std::size_t count, double* out) {
+  std::size_t i = 1;
+  for (std::size_t g = 0; g < count; ++g) {
+    const double rho = static_cast<double>(g) * step;
+    if (hull.empty()) {
+      out[g] = 0.0;
+      continue;
     }
+    if (rho <= hull.front().first) {
+      out[g] = hull.front().second;
+      continue;
+    }
+    while (i < hull.size() && hull[i].first < rho) ++i;
+    if (i >= hull.size()) {
+      out[g] = hull.back().second;
+      continue;
+    }
+    const auto& [x0, y0] = hull[i - 1];
+    const auto& [x1, y1] = hull[i];
+    out[g] = x1 > x0 ? y0 + (y1 - y0) * (rho - x0) / (x1 - x0) : std::min(y0, y1);
   }
-  return hull.back().second;
 }
 
 // The lower bound on y that `cond`'s top-level comparisons give (-inf: none).
@@ -85,7 +96,8 @@ BrakingEntry read_braking_entry(const core::Task& task, const KinematicChain& ch
 }
 
 StretchCost::StretchCost(const KinematicBound& kinematics, double width, const std::vector<RateHull>& hulls,
-                         double cell, std::size_t cells, const BrakingEntry& braking)
+                         const std::vector<std::vector<RateHull>>& accel_hulls, double cell, std::size_t cells,
+                         const BrakingEntry& braking)
     : kin_(kinematics), width_(width), cell_(cell), cells_(cells), braking_entry_(braking) {
   const KinematicChain& chain = kin_.chain();
   dt_ = kin_.step();
@@ -113,15 +125,26 @@ StretchCost::StretchCost(const KinematicBound& kinematics, double width, const s
   // faster speeds (both keep it below H, and make it monotone in each).
   grid_ = kGrid + 1;
   delta_ = static_cast<double>(v_top_) * dv_ / static_cast<double>(kGrid);
-  hs_.assign(slices_ * grid_, 0.0);
-  for (std::size_t k = slices_; k-- > 0;) {
-    double* out = &hs_[k * grid_];
+  auto sample = [&](const RateHull& hull, double* out, const double* later) {
+    sample_hull(hull, delta_, grid_, out);
     for (std::size_t g = 0; g < grid_; ++g) {
-      double h = hull_at(hulls[k], static_cast<double>(g) * delta_);
-      if (!(h >= 0.0)) h = 0.0;  // a rate below 0 (or NaN) would count against the bound
-      out[g] = k + 1 < slices_ ? std::min(h, hs_[(k + 1) * grid_ + g]) : h;
+      if (!(out[g] >= 0.0)) out[g] = 0.0;  // a rate below 0 (or NaN) would count against the bound
+      if (later) out[g] = std::min(out[g], later[g]);
     }
     for (std::size_t g = grid_ - 1; g-- > 0;) out[g] = std::min(out[g], out[g + 1]);
+  };
+  hs_.assign(slices_ * grid_, 0.0);
+  for (std::size_t k = slices_; k-- > 0;)
+    sample(hulls[k], &hs_[k * grid_], k + 1 < slices_ ? &hs_[(k + 1) * grid_] : nullptr);
+  const bool per_accel = accel_hulls.size() == slices_ &&
+                         std::all_of(accel_hulls.begin(), accel_hulls.end(), [&](const auto& h) { return h.size() == as_; });
+  hs_accel_.clear();
+  if (per_accel) {
+    hs_accel_.assign(slices_ * as_ * grid_, 0.0);
+    for (std::size_t k = slices_; k-- > 0;)
+      for (std::size_t a = 0; a < as_; ++a)
+        sample(accel_hulls[k][a], &hs_accel_[(k * as_ + a) * grid_],
+               k + 1 < slices_ ? &hs_accel_[((k + 1) * as_ + a) * grid_] : nullptr);
   }
   if (braking_) {
     brake_.assign(slices_ * grid_, kInf);
@@ -133,17 +156,15 @@ StretchCost::StretchCost(const KinematicBound& kinematics, double width, const s
   usable_ = true;
 }
 
-double StretchCost::rate(std::size_t slice, double v) const {
-  const double at = std::max(0.0, v) / delta_;
-  const std::size_t g = std::min(grid_ - 1, static_cast<std::size_t>(std::floor(at + kEps)));
-  return hs_[slice * grid_ + g];
-}
-
-double StretchCost::rate_at(double t, double v) const {
+double StretchCost::rate_at(double t, double v, int ai) const {
   // Rounded towards the earlier slice: rates only grow with time.
   const double q = std::floor(t / width_ + kEps);
   if (q >= static_cast<double>(slices_)) return kInf;
-  return rate(static_cast<std::size_t>(std::max(0.0, q)), v);
+  const std::size_t k = static_cast<std::size_t>(std::max(0.0, q));
+  const std::size_t g = std::min(grid_ - 1, static_cast<std::size_t>(std::floor(std::max(0.0, v) / delta_ + kEps)));
+  if (ai >= a_bottom_ && !hs_accel_.empty())
+    return hs_accel_[(k * as_ + static_cast<std::size_t>(ai - a_bottom_)) * grid_ + g];
+  return hs_[k * grid_ + g];
 }
 
 double StretchCost::brake(double t, double v) const {
@@ -163,7 +184,7 @@ double StretchCost::braking_cost(double t, double v, double a) const {
   for (int i = 0; i < kBrakeSub; ++i) {
     // v(u) is concave: its least over a sub-step is at an end.
     const double lo = std::min(speed(i * h), speed((i + 1) * h));
-    sum += rate_at(t + i * h, lo) * h;
+    sum += rate_at(t + i * h, lo, a_bottom_ - 1) * h;
     if (!std::isfinite(sum)) return kInf;
   }
   return sum * (1.0 - 1e-9);
@@ -235,7 +256,7 @@ void StretchCost::commands(std::size_t q, int vi, int ai) {
     for (int i = 0; i < kSub; ++i) {
       const double ta = i * h, tb = (i + 1) * h;
       const double lo = std::max(0.0, std::min(v + na * ta, v + na * tb));
-      cum[static_cast<std::size_t>(i) + 1] = cum[static_cast<std::size_t>(i)] + rate_at(t0 + ta, lo) * h;
+      cum[static_cast<std::size_t>(i) + 1] = cum[static_cast<std::size_t>(i)] + rate_at(t0 + ta, lo, nai) * h;
     }
     if (nvi < 0 || (nvi == 0 && nai <= 0 && vi > 0)) {
       // At rest within the interval or at its end: a halt. It ends the
@@ -282,7 +303,7 @@ void StretchCost::switches(std::size_t q, int vi, int ai, std::vector<double>& e
       const double far = v * tb + 0.5 * std::max(0.0, na) * tb * tb + braking_distance(hi, jerk_);
       const std::size_t covered = std::min(units_, static_cast<std::size_t>(std::floor(far / unit_ + kEps)));
       ends[covered] = std::min(ends[covered], before + b);
-      before += rate_at(t0 + ta, lo) * (tb - ta);
+      before += rate_at(t0 + ta, lo, nai) * (tb - ta);
     }
   }
   for (std::size_t l = ends.size() - 1; l-- > 0;) ends[l] = std::min(ends[l], ends[l + 1]);

@@ -85,8 +85,11 @@ class StretchCost {
  public:
   // width: the slices' width (slice k is [k width, (k + 1) width)); hulls:
   // one per slice; tables hold `cells` entries of `cell` progress each.
-  StretchCost(const KinematicBound& kinematics, double width, const std::vector<RateHull>& hulls, double cell,
-              std::size_t cells, const BrakingEntry& braking);
+  // accel_hulls: per slice, one per acceleration of the lattice (lowest
+  // first), or none.
+  StretchCost(const KinematicBound& kinematics, double width, const std::vector<RateHull>& hulls,
+              const std::vector<std::vector<RateHull>>& accel_hulls, double cell, std::size_t cells,
+              const BrakingEntry& braking);
 
   bool usable() const { return usable_; }
   // Entry i of `out`: the least cost of a stretch from rest whose first
@@ -100,8 +103,9 @@ class StretchCost {
   bool current(const core::State& s, double now, After next, std::vector<double>& out) const;
 
  private:
-  double rate(std::size_t slice, double v) const;  // Hs
-  double rate_at(double t, double v) const;        // Hs at the slice holding t (+inf past the last)
+  // Hs at the slice holding t (+inf past the last), with the acceleration
+  // at lattice index ai (a_bottom_ ...), or any (ai < a_bottom_).
+  double rate_at(double t, double v, int ai) const;
   double braking_cost(double t, double v, double a) const;  // exact braking from (v, a) at t to rest
   double brake(double t, double v) const;                   // B: braking from v, switched at t
   void backward();
@@ -126,7 +130,8 @@ class StretchCost {
   std::size_t cells_ = 0;
   double delta_ = 0.0;                // speed grid of Hs
   std::size_t grid_ = 0;              // speeds per slice in Hs
-  std::vector<double> hs_;            // [slice * grid_ + g]
+  std::vector<double> hs_;            // [slice * grid_ + g], any acceleration
+  std::vector<double> hs_accel_;      // [(slice * as_ + a) * grid_ + g], or empty
   std::vector<double> brake_;         // [slice * grid_ + g]: braking from speed g * delta at the slice's start
   // W: [row(q, v, a) + l], rounded down to float. kFree brakes at any
   // moment; kHalt never brakes and ends where it halts; kInstant never

@@ -100,8 +100,10 @@ void StretchSchedule::fill_costs() {
   const double w = rates_.width;
   cost_.assign(n * stretch_cells_, kInf);
   if (!rates_.hulls.empty() && kinematics_.on_lattice()) {
-    trajectory_.emplace(kinematics_, w, rates_.hulls, cell_, stretch_cells_, braking_);
+    trajectory_.emplace(kinematics_, w, rates_.hulls, rates_.accel_hulls, cell_, stretch_cells_, braking_);
     if (!trajectory_->usable()) trajectory_.reset();
+    rates_.hulls = {};  // sampled into the trajectory's tables
+    rates_.accel_hulls = {};
   }
   mid_cost_.assign(n * stretch_cells_, kInf);
   std::vector<double> row;

@@ -51,6 +51,9 @@ struct SliceRates {
   // Per slice, the hull under the rate as a function of the progress rate
   // (stretch_cost.h); empty: the stretches are costed by the lines only.
   std::vector<RateHull> hulls;
+  // Per slice and per acceleration of the command lattice (lowest first),
+  // the same with the acceleration held there; empty: not known.
+  std::vector<std::vector<RateHull>> accel_hulls;
 };
 
 class StretchSchedule {

@@ -43,13 +43,21 @@ double integrate(const std::function<double(double)>& v, const std::function<dou
 // Per slice of 0.25 s up to t-max = 60, a lower bound on the rate at speed
 // v: a >= -6 (the box) and t no earlier than the slice. It is convex and
 // increasing in v; the vertices (v_{i+1}, f(v_i)) stay under it.
+RateHull rover_hull(double a, int k) {
+  RateHull h{{0.0, rate(0.0, -6.0, 0.25 * k)}};  // at rest: the least rate of any state
+  for (int i = 0; i < 1000; ++i) h.emplace_back(0.01 * (i + 1), rate(0.01 * i, a, 0.25 * k));
+  return h;
+}
 std::vector<RateHull> rover_hulls() {
   std::vector<RateHull> out;
-  for (int k = 0; k < 240; ++k) {
-    RateHull h{{0.0, rate(0.0, -6.0, 0.25 * k)}};
-    for (int i = 0; i < 1000; ++i) h.emplace_back(0.01 * (i + 1), rate(0.01 * i, -6.0, 0.25 * k));
-    out.push_back(std::move(h));
-  }
+  for (int k = 0; k < 240; ++k) out.push_back(rover_hull(-6.0, k));
+  return out;
+}
+// The same per acceleration of the lattice, -6 to 4.5.
+std::vector<std::vector<RateHull>> rover_accel_hulls() {
+  std::vector<std::vector<RateHull>> out(240);
+  for (int k = 0; k < 240; ++k)
+    for (int ai = -4; ai <= 3; ++ai) out[static_cast<std::size_t>(k)].push_back(rover_hull(1.5 * ai, k));
   return out;
 }
 
@@ -109,9 +117,10 @@ struct RoverTables {
     b.dwell_after_braking = only_braking;
     return b;
   }
-  StretchCost cost{kin, 0.25, rover_hulls(), kCell, kCells, BrakingEntry{}};
-  StretchCost braking{kin, 0.25, rover_hulls(), kCell, kCells, entry(0.0, true)};
-  StretchCost never{kin, 0.25, rover_hulls(), kCell, kCells, entry(1e9, false)};
+  StretchCost cost{kin, 0.25, rover_hulls(), {}, kCell, kCells, BrakingEntry{}};
+  StretchCost braking{kin, 0.25, rover_hulls(), {}, kCell, kCells, entry(0.0, true)};
+  StretchCost never{kin, 0.25, rover_hulls(), {}, kCell, kCells, entry(1e9, false)};
+  StretchCost per_accel{kin, 0.25, rover_hulls(), rover_accel_hulls(), kCell, kCells, entry(1e9, false)};
 };
 
 std::size_t cell_of(double length) {
@@ -125,27 +134,34 @@ TEST(StretchCost, NoStretchFromRestCostsLessThanItsTable) {
     std::vector<Ending> ends;
     enumerate(0.0, 0.0, 0.0, t0, 0.0, 11, ends);
     ASSERT_GT(ends.size(), 10000u);
-    std::vector<double> any, goal, braked, none;
+    std::vector<double> any, goal, braked, none, exact;
+    s.per_accel.from_rest(t0, After::kDwell, exact);  // never braking, the rate per acceleration
     s.cost.from_rest(t0, After::kDwell, any);       // braking or halting, at any moment
     s.cost.from_rest(t0, After::kGoal, goal);       // a halt waits for the next instant
     s.braking.from_rest(t0, After::kDwell, braked);  // it must brake
     s.never.from_rest(t0, After::kDwell, none);      // it never brakes
-    double tightest = 1e9;
+    double tightest = 1e9, closest = 1e9;
     for (const Ending& e : ends) {
       const std::size_t j = cell_of(e.length);
       EXPECT_LE(any[j], e.cost + 1e-6) << t0 << " s, " << e.length << " cm";
+      EXPECT_GE(exact[j], none[j] - 1e-6);
       if (e.braked) {
         EXPECT_LE(braked[j], e.cost + 1e-6) << t0 << " s, " << e.length << " cm";
         EXPECT_LE(goal[j], e.cost + 1e-6) << t0 << " s, " << e.length << " cm";
       } else {
         EXPECT_LE(none[j], e.cost + 1e-6) << t0 << " s, " << e.length << " cm";
+        EXPECT_LE(exact[j], e.cost + 1e-6) << t0 << " s, " << e.length << " cm";
         EXPECT_LE(goal[j], e.waited + 1e-6) << t0 << " s, " << e.length << " cm";
       }
-      if (!e.braked && e.length > 20) tightest = std::min(tightest, (e.cost - none[j]) / e.cost);
+      if (!e.braked && e.length > 20) {
+        tightest = std::min(tightest, (e.cost - none[j]) / e.cost);
+        closest = std::min(closest, (e.cost - exact[j]) / e.cost);
+      }
     }
-    // Close to some halting sequence (the sub-steps, the speed grid and the
-    // a >= -6 box account for the rest).
+    // Close to some halting sequence: within 3% (the sub-steps, the speed
+    // grid and the a >= -6 box), within 2% with the rate per acceleration.
     EXPECT_LT(tightest, 0.03) << t0;
+    EXPECT_LT(closest, 0.02) << t0;
   }
 }
 
