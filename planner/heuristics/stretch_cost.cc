@@ -210,15 +210,10 @@ void StretchCost::backward() {
     if (k != kHalt || halts_mid) w_[k].assign(instants_ * per_instant, std::numeric_limits<float>::infinity());
     scratch_[k].assign(L, kInf);
   }
-  std::vector<double> ends(L);
   for (std::size_t q = instants_; q-- > 0;) {
     for (int vi = 0; vi <= v_top_; ++vi) {
       for (int ai = a_bottom_; ai <= a_top_; ++ai) {
-        commands(q, vi, ai);
-        if (braking_) {
-          switches(q, vi, ai, ends);
-          for (std::size_t l = 0; l < L; ++l) scratch_[kFree][l] = std::min(scratch_[kFree][l], ends[l]);
-        }
+        row_at(q, vi, ai, -1, 1);
         const std::size_t at = row(q, vi, ai);
         for (std::size_t k = 0; k < kTables; ++k)
           if (!w_[k].empty())
@@ -228,7 +223,15 @@ void StretchCost::backward() {
   }
 }
 
-void StretchCost::commands(std::size_t q, int vi, int ai) {
+void StretchCost::row_at(std::size_t q, int vi, int ai, int lowest, int highest) {
+  commands(q, vi, ai, lowest, highest);
+  if (!braking_) return;
+  ends_.resize(units_ + 1);
+  switches(q, vi, ai, ends_, lowest, highest);
+  for (std::size_t l = 0; l <= units_; ++l) scratch_[kFree][l] = std::min(scratch_[kFree][l], ends_[l]);
+}
+
+void StretchCost::commands(std::size_t q, int vi, int ai, int lowest, int highest) {
   const std::size_t L = units_ + 1;
   const double h = dt_ / kSub, t0 = static_cast<double>(q) * dt_, v = vi * dv_;
   const bool last = q + 1 >= instants_;
@@ -247,7 +250,7 @@ void StretchCost::commands(std::size_t q, int vi, int ai) {
       for (std::size_t l = 0; l < L; ++l) w[l] = std::min(w[l], cost + after[l > covered ? l - covered : 0]);
     }
   };
-  for (int step = -1; step <= 1; ++step) {
+  for (int step = lowest; step <= highest; ++step) {
     const int nai = ai + step;
     const int nvi = vi + nai;
     if (nai < a_bottom_ || nai > a_top_ || nvi > v_top_) continue;
@@ -279,14 +282,14 @@ void StretchCost::commands(std::size_t q, int vi, int ai) {
   }
 }
 
-void StretchCost::switches(std::size_t q, int vi, int ai, std::vector<double>& ends) const {
+void StretchCost::switches(std::size_t q, int vi, int ai, std::vector<double>& ends, int lowest, int highest) const {
   // The switch into braking within a sub-step of this interval, with any
   // command applied now: the interval's cost up to the sub-step's start,
   // then braking from its lowest speed; progress at most that by its end
   // plus braking from its highest speed.
   const double t0 = static_cast<double>(q) * dt_, v = vi * dv_;
   std::fill(ends.begin(), ends.end(), kInf);
-  for (int step = -1; step <= 1; ++step) {
+  for (int step = lowest; step <= highest; ++step) {
     const int nai = ai + step;
     if (nai < a_bottom_ || nai > a_top_) continue;
     const double na = nai * c_;
@@ -309,35 +312,43 @@ void StretchCost::switches(std::size_t q, int vi, int ai, std::vector<double>& e
   for (std::size_t l = ends.size() - 1; l-- > 0;) ends[l] = std::min(ends[l], ends[l + 1]);
 }
 
-void StretchCost::table(std::size_t q, int vi, int ai, double need, After next, std::vector<double>& out) const {
+void StretchCost::table(std::size_t q, int vi, int ai, bool command, double need, After next,
+                        std::vector<double>& out) {
   out.assign(cells_, kInf);
   if (q >= instants_) return;
-  const std::size_t at = row(q, vi, ai);
+  if (command) {
+    const std::size_t at = row(q, vi, ai);
+    for (std::size_t k = 0; k < kTables; ++k)
+      if (!w_[k].empty()) scratch_[k].assign(w_[k].begin() + static_cast<std::ptrdiff_t>(at),
+                                             w_[k].begin() + static_cast<std::ptrdiff_t>(at + units_ + 1));
+  } else {
+    row_at(q, vi, ai, 0, 0);  // no command before the next instant: a stays
+  }
   const std::size_t from = static_cast<std::size_t>(std::clamp(std::floor(need / unit_ + kEps), 0.0, static_cast<double>(units_)));
   // Braking only once `need` is covered; before a dwell only braking leads
   // into, nothing but braking.
   const bool must_brake = next == After::kDwell && braking_entry_.known && braking_entry_.dwell_after_braking;
-  const std::vector<float>* halting = next == After::kGoal ? &w_[kInstant] : must_brake ? nullptr : &w_[kHalt];
+  const std::vector<double>* halting = next == After::kGoal ? &scratch_[kInstant] : must_brake ? nullptr : &scratch_[kHalt];
   for (std::size_t j = 0; j < cells_; ++j) {
     // Covering j cells covers at least l units (rounded down).
     const std::size_t l = std::min(units_, static_cast<std::size_t>(std::floor(static_cast<double>(j) * cell_ / unit_ + kEps)));
-    double w = w_[kFree][at + std::max(l, from)];
-    if (halting) w = std::min(w, static_cast<double>((*halting)[at + l]));
+    double w = scratch_[kFree][std::max(l, from)];
+    if (halting) w = std::min(w, (*halting)[l]);
     out[j] = w;
   }
 }
 
-void StretchCost::from_rest(double time, After next, std::vector<double>& out) const {
+void StretchCost::from_rest(double time, After next, std::vector<double>& out) {
   const double at = std::ceil(std::max(0.0, time) / dt_ - kEps);
   if (!usable_ || at >= static_cast<double>(instants_)) {
     out.assign(cells_, kInf);
     return;
   }
   const double need = braking_entry_.known ? braking_entry_.threshold - braking_entry_.after_reset : 0.0;
-  table(static_cast<std::size_t>(at), 0, std::max(std::min(0, a_top_), a_bottom_), need, next, out);
+  table(static_cast<std::size_t>(at), 0, std::max(std::min(0, a_top_), a_bottom_), true, need, next, out);
 }
 
-bool StretchCost::current(const core::State& s, double now, After next, std::vector<double>& out) const {
+bool StretchCost::current(const core::State& s, double now, After next, std::vector<double>& out) {
   if (!usable_) return false;
   const KinematicChain& chain = kin_.chain();
   const double v = s.values[chain.speed.index()], a = s.values[chain.accel.index()];
@@ -366,7 +377,9 @@ bool StretchCost::current(const core::State& s, double now, After next, std::vec
   else if (vi == 0 && ai == 0) q = std::ceil(now / dt_);  // at rest: nothing moves before the next command
   else return false;
   const double need = braking_entry_.known ? braking_entry_.threshold - s.values[braking_entry_.companion.index()] : 0.0;
-  table(static_cast<std::size_t>(std::max(0.0, q)), static_cast<int>(vi), static_cast<int>(ai), need, next, out);
+  // At an instant whose command token is spent, a stays until the next.
+  const bool command = !(chain.has_token && q == qi && !s.atoms[chain.token.index()]);
+  table(static_cast<std::size_t>(std::max(0.0, q)), static_cast<int>(vi), static_cast<int>(ai), command, need, next, out);
   return true;
 }
 

@@ -96,11 +96,11 @@ class StretchCost {
   // command comes at the first decision instant at or after `time`, after
   // a reset, covering at least i cells, followed by `next`; +inf where none
   // does before the deadline.
-  void from_rest(double time, After next, std::vector<double>& out) const;
+  void from_rest(double time, After next, std::vector<double>& out);
   // The same for the current stretch from state s at time now. False where
   // s is neither on the lattice at a decision instant, at rest between two,
   // nor in the exactly known braking.
-  bool current(const core::State& s, double now, After next, std::vector<double>& out) const;
+  bool current(const core::State& s, double now, After next, std::vector<double>& out);
 
  private:
   // Hs at the slice holding t (+inf past the last), with the acceleration
@@ -112,12 +112,15 @@ class StretchCost {
   // W_q(v, a, .) into scratch_, by a command (or a halt) in the interval
   // from instant q, from W_{q+1}; switches: the braking endings that
   // interval allows, per progress covered (at least).
-  void commands(std::size_t q, int vi, int ai);
-  void switches(std::size_t q, int vi, int ai, std::vector<double>& ends) const;
+  // Commands of step lowest..highest (-1..1: any; 0..0: none now).
+  void commands(std::size_t q, int vi, int ai, int lowest, int highest);
+  void switches(std::size_t q, int vi, int ai, std::vector<double>& ends, int lowest, int highest) const;
+  void row_at(std::size_t q, int vi, int ai, int lowest, int highest);  // both, into scratch_
   std::size_t row(std::size_t q, int vi, int ai) const {
     return ((q * vs_ + static_cast<std::size_t>(vi)) * as_ + static_cast<std::size_t>(ai - a_bottom_)) * (units_ + 1);
   }
-  void table(std::size_t q, int vi, int ai, double need, After next, std::vector<double>& out) const;
+  // `command`: one may still be given at instant q.
+  void table(std::size_t q, int vi, int ai, bool command, double need, After next, std::vector<double>& out);
 
   const KinematicBound& kin_;
   bool usable_ = false;
@@ -138,7 +141,8 @@ class StretchCost {
   // brakes and lasts to the decision instant at or after its halt.
   enum Table { kFree, kHalt, kInstant, kTables };
   std::array<std::vector<float>, kTables> w_;
-  std::array<std::vector<double>, kTables> scratch_;  // of backward(): one row per table
+  std::array<std::vector<double>, kTables> scratch_;  // one row per table (backward(), table())
+  std::vector<double> ends_;
   BrakingEntry braking_entry_;
 };
 

@@ -72,7 +72,8 @@ struct Ending {
 // [0, 10]; a halt stops the rover when v reaches 0 while a < 0, and at any
 // instant and half-way through any second the rover may switch into
 // braking (a := 0, a' = -1.5) to rest. Costs exactly integrated.
-void enumerate(double v, double a, double d, double t, double cost, int depth, std::vector<Ending>& out) {
+void enumerate(double v, double a, double d, double t, double cost, int depth, std::vector<Ending>& out,
+               bool command_now = true) {
   auto brake_from = [&](double v0, double d0, double t0, double c0) {
     if (v0 <= 0) return;
     const double stop = std::sqrt(2.0 * v0 / 1.5);
@@ -82,6 +83,7 @@ void enumerate(double v, double a, double d, double t, double cost, int depth, s
   brake_from(v, d, t, cost);
   if (depth == 0) return;
   for (double step : {-1.5, 0.0, 1.5}) {
+    if (!command_now && step != 0.0) continue;  // the token is spent: a stays for this second
     const double na = a + step;
     if (na > 4.5 + 1e-9 || na < -4.5 - 1e-9) continue;
     auto speed = [&](double u) { return v + na * u; };
@@ -188,6 +190,30 @@ TEST(StretchCost, NoStretchFromAMovingLatticePointCostsLessThanItsTable) {
       }
     }
   EXPECT_GT(checked, 1000);
+  // The token spent at this instant: a stays for a second. Never above those
+  // sequences, and above the table that allows a command now somewhere.
+  st.atoms[atom(s.task, "ready").index()] = false;
+  double raised = 0.0;
+  for (int vi = 1; vi <= 6; ++vi) {
+    const double v = 1.5 * vi, a = 1.5;
+    if (v + a > 9.0) continue;
+    st.values[v_at] = v;
+    st.values[a_at] = a;
+    std::vector<double> spent, free;
+    ASSERT_TRUE(s.cost.current(st, 10.0, After::kDwell, spent));
+    st.atoms[atom(s.task, "ready").index()] = true;
+    ASSERT_TRUE(s.cost.current(st, 10.0, After::kDwell, free));
+    st.atoms[atom(s.task, "ready").index()] = false;
+    std::vector<Ending> ends;
+    enumerate(v, a, 0.0, 10.0, 0.0, 6, ends, false);
+    for (const Ending& e : ends) EXPECT_LE(spent[cell_of(e.length)], e.cost + 1e-6) << "v " << v << ", " << e.length << " cm";
+    for (std::size_t j = 0; j < spent.size(); ++j) {
+      EXPECT_GE(spent[j], free[j] - 1e-6);
+      if (std::isfinite(spent[j])) raised = std::max(raised, spent[j] - free[j]);
+    }
+  }
+  EXPECT_GT(raised, 1.0);
+  st.atoms[atom(s.task, "ready").index()] = true;
   // Off an instant while moving: nothing is claimed.
   std::vector<double> table;
   st.values[v_at] = 4.5;
