@@ -31,10 +31,10 @@ KinematicBound::KinematicBound(const KinematicChain& chain, double dt, double lo
              (chain_.jerk_modes.empty() || chain_.jerk_exact) && chain_.v_max / (c * dt_) < kMaxLattice &&
              (chain_.a_hi - chain_.a_lo) / c < kMaxLattice;
   cap_ = chain_.v_max;
-  rest_ = table(lattice_ ? lattice_endings(0, 0) : box_endings(0.0), cells_);
+  rest_ = table(lattice_ ? lattice_endings(0, 0, true) : box_endings(0.0), cells_);
 }
 
-KinematicBound::Endings KinematicBound::lattice_endings(int v_index, int a_index) const {
+KinematicBound::Endings KinematicBound::lattice_endings(int v_index, int a_index, bool command_now) const {
   const double c = chain_.step_up, dv = c * dt_;
   const int v_top = static_cast<int>(std::floor(chain_.v_max / dv + kEps));
   const int a_bottom = static_cast<int>(std::ceil(chain_.a_lo / c - kEps));
@@ -70,7 +70,8 @@ KinematicBound::Endings KinematicBound::lattice_endings(int v_index, int a_index
           cell = std::max(cell, nd);
           any = true;
         };
-        for (int step = -1; step <= 1; ++step) {
+        const int lowest = k == 0 && !command_now ? 0 : -1, highest = k == 0 && !command_now ? 0 : 1;
+        for (int step = lowest; step <= highest; ++step) {
           const int nai = ai + step;
           if (nai < a_bottom || nai > a_top) continue;
           const double na = nai * c;
@@ -91,7 +92,7 @@ KinematicBound::Endings KinematicBound::lattice_endings(int v_index, int a_index
         // The switch into braking at any moment of this interval, with any
         // command applied now (the largest speed the interval allows).
         if (braking) {
-          for (int step = -1; step <= 1; ++step) {
+          for (int step = lowest; step <= highest; ++step) {
             const int nai = ai + step;
             if (nai < a_bottom || nai > a_top) continue;
             const double na = nai * c;
@@ -190,11 +191,16 @@ const std::vector<double>& KinematicBound::current_table(const core::State& s) {
                     std::fabs(a - ai * c) <= 1e-6 * (1.0 + std::fabs(a)) && vi >= 0 && vi < kMaxLattice &&
                     std::fabs(ai) < kMaxLattice;
     if (on) {
-      key = static_cast<std::uint64_t>(vi) << 20 | static_cast<std::uint64_t>(ai + kMaxLattice);
+      // At an instant whose command token is spent, a stays until the next.
+      const double t = s.time / dt_;
+      const bool spent = chain_.has_token && !s.atoms[chain_.token.index()] &&
+                         std::fabs(t - std::round(t)) <= 1e-6 * (1.0 + std::fabs(t));
+      key = static_cast<std::uint64_t>(vi) << 20 | static_cast<std::uint64_t>(ai + kMaxLattice) |
+            static_cast<std::uint64_t>(spent) << 40;
       auto it = current_.find(key);
       if (it == current_.end()) {
         if (current_.size() >= kMaxTables) current_.clear();
-        it = current_.emplace(key, table(lattice_endings(static_cast<int>(vi), static_cast<int>(ai)), cells_)).first;
+        it = current_.emplace(key, table(lattice_endings(static_cast<int>(vi), static_cast<int>(ai), !spent), cells_)).first;
       }
       return it->second;
     }

@@ -98,7 +98,8 @@ class KinematicBound {
   // (earliest end, most progress) of the ways a stretch can come to rest;
   // every real stretch ends no earlier, with no more progress, than one.
   using Endings = std::vector<std::pair<double, double>>;
-  Endings lattice_endings(int v_index, int a_index) const;
+  // command_now: a command may still be given at the first instant.
+  Endings lattice_endings(int v_index, int a_index, bool command_now) const;
   Endings box_endings(double v0) const;
   Endings braking_endings(double v0, double a0) const;
   // Per distance cell j: the least end among endings covering j cells.

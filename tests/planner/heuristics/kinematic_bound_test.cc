@@ -162,6 +162,42 @@ TEST(KinematicBound, NoCommandSequenceStopsShorterThanTheLeastStoppingDistance) 
   EXPECT_GT(tightest, 0.8);  // and close somewhere
 }
 
+// At an instant whose command token is spent, a stays for that second: no
+// sequence that keeps it comes to rest having covered l earlier than the
+// current stretch's table says, and the table is later than with the token.
+TEST(KinematicBound, ASpentTokenKeepsTheAccelerationForASecond) {
+  core::Task task = load_rover("rover-problem.pddl");
+  KinematicBound bound = rover_bound(task);
+  core::State s = initial(task);
+  s.atoms[atom(task, "stopped").index()] = false;
+  s.atoms[atom(task, "running").index()] = true;
+  s.time = 10.0;
+  const std::size_t v_at = var(task, "v").index(), a_at = var(task, "a").index(), ready = atom(task, "ready").index();
+  int checked = 0;
+  double later = 0.0;
+  for (int vi = 1; vi <= 5; ++vi) {
+    const double v = 1.5 * vi, a = 1.5;
+    s.values[v_at] = v;
+    s.values[a_at] = a;
+    s.atoms[ready] = true;
+    const std::vector<double> free = bound.current_times(s);
+    s.atoms[ready] = false;
+    const std::vector<double> spent = bound.current_times(s);
+    // Keep a for the first second, then every sequence.
+    enumerate_stretches(v + a, a, v + 0.5 * a, 1.0, 8, [&](double length, double time) {
+      const std::size_t j = std::min(spent.size() - 1, static_cast<std::size_t>(std::floor(length / bound.grid())));
+      EXPECT_LE(spent[j], time + 1e-9) << "v " << v << ", " << length << " cm in " << time << " s";
+      ++checked;
+    });
+    for (std::size_t j = 0; j < spent.size(); ++j) {
+      EXPECT_GE(spent[j], free[j] - 1e-9);
+      if (std::isfinite(spent[j])) later = std::max(later, spent[j] - free[j]);
+    }
+  }
+  EXPECT_GT(checked, 1000);
+  EXPECT_GT(later, 0.1);
+}
+
 TEST(KinematicBound, TheRoversStretchesTakeLongerThanFullSpeedWould) {
   KinematicBound bound = rover_bound(load_rover("rover-problem.pddl"));
   // The optimal plan's last stretch: 49.5 cm from the restart at 25.9 s to
