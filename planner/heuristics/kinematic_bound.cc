@@ -47,7 +47,8 @@ KinematicBound::Endings KinematicBound::lattice_endings(int v_index, int a_index
   Endings out;
   if (v_index < 0 || v_index > v_top || a_index < a_bottom || a_index > a_top) return {{0.0, kInf}};
   now[slot(v_index, a_index)] = 0.0;
-  best[slot(v_index, a_index)] = 0.0;
+  // Without a command now, the start is no earlier copy of a later return to it.
+  best[slot(v_index, a_index)] = command_now ? 0.0 : -kInf;
   if (v_index == 0) out.emplace_back(0.0, 0.0);
   for (int k = 0; k < 100000; ++k) {
     bool any = false;

@@ -175,8 +175,10 @@ TEST(KinematicBound, ASpentTokenKeepsTheAccelerationForASecond) {
   const std::size_t v_at = var(task, "v").index(), a_at = var(task, "a").index(), ready = atom(task, "ready").index();
   int checked = 0;
   double later = 0.0;
-  for (int vi = 1; vi <= 5; ++vi) {
-    const double v = 1.5 * vi, a = 1.5;
+  for (int vi = 0; vi <= 5; ++vi) {
+    // At rest with a = 0 too: it waits a second, then may go (the
+    // exhaustive Optimality.* on the cart caught a table that never went).
+    const double v = 1.5 * vi, a = vi == 0 ? 0.0 : 1.5;
     s.values[v_at] = v;
     s.values[a_at] = a;
     s.atoms[ready] = true;
