@@ -9,7 +9,10 @@ namespace pddl::planner {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr std::size_t kCellsPerStretch = 256;
-constexpr std::size_t kStride = 1;       // slices between the starts the table keeps
+// The table keeps starts every stride_ slices: 1, or more where the table
+// would otherwise fall below kWantCells cells a stretch (a long journey),
+// as long as a dwell spans a stride.
+constexpr std::size_t kWantCells = 64;
 constexpr std::size_t kCurrentStep = 1;  // cells between the current stretch's candidates
 // The pairs table holds (resets + 1) x rows x progress cells doubles: on a
 // long journey (the 50 m rover: 39 resets, 4096 slices, 5000 cm) that is
@@ -33,7 +36,13 @@ StretchSchedule::StretchSchedule(SliceRates rates, KinematicBound& kinematics, d
     : rates_(std::move(rates)), kinematics_(kinematics), gain_(gain), dwell_(dwell_seconds), braking_(braking) {
   const std::size_t n = slices();
   const double w = rates_.width;
-  const std::size_t cells = cells_per_stretch((n + kStride - 1) / kStride, max_resets, max_progress, gain_);
+  const std::size_t lag_slices = static_cast<std::size_t>(std::floor(dwell_ / w + 1e-9));
+  auto cells_at = [&](std::size_t stride) {
+    return cells_per_stretch((n + stride - 1) / stride, max_resets, max_progress, gain_);
+  };
+  stride_ = 1;
+  while (cells_at(stride_) < kWantCells && 2 * stride_ <= lag_slices) stride_ *= 2;
+  const std::size_t cells = cells_at(stride_);
   cell_ = gain_ / static_cast<double>(cells);
   stretch_cells_ = cells + 1;
   progress_cells_ = static_cast<std::size_t>(std::ceil(max_progress / cell_)) + 2;
@@ -60,13 +69,13 @@ StretchSchedule::StretchSchedule(SliceRates rates, KinematicBound& kinematics, d
   // left); at least none covering r > 0 cells is at least one. Each pair
   // ends in a later slice than it starts (the dwell lasts a slice or more),
   // so the rows are filled from the deadline backwards. Starts are kept every
-  // kStride slices: a start is rounded down to one (earlier, so no dearer:
+  // stride_ slices: a start is rounded down to one (earlier, so no dearer:
   // every cost is non-decreasing in time).
   const std::size_t P = progress_cells_;
   const std::size_t lag = static_cast<std::size_t>(std::floor(dwell_ / w + 1e-9));
-  const std::size_t rows = (n + kStride - 1) / kStride;
+  const std::size_t rows = (n + stride_ - 1) / stride_;
   best_.assign(std::max<std::size_t>(max_resets_, 1) + 1, std::vector<double>(rows * P, kInf));
-  if (lag < kStride) {
+  if (lag < stride_) {
     // A dwell shorter than a row of slices: nothing is known beyond "no pairs".
     for (std::size_t row = 0; row < rows; ++row) best_[0][row * P] = 0.0;
     return;
@@ -79,7 +88,7 @@ StretchSchedule::StretchSchedule(SliceRates rates, KinematicBound& kinematics, d
   }
   const std::size_t deepest = best_.size() - 1;
   for (std::size_t row = rows; row-- > 0;) {
-    const std::size_t s = row * kStride;
+    const std::size_t s = row * stride_;
     const double dwell = dwell_cost(s, dwell_);
     const std::size_t go = s + lag;
     for (std::size_t j = deepest; j >= 1; --j) {
@@ -135,7 +144,7 @@ double StretchSchedule::stretch_then(std::size_t go, std::size_t r, std::size_t 
     if (!std::isfinite(cost[i])) break;  // longer stretches only end later
     const std::size_t end = go + lag_of_[i];
     if (end >= n) break;                 // no time for the pairs after it
-    least = std::min(least, cost[i] + rest[(end / kStride) * P + (r - i - 1)]);
+    least = std::min(least, cost[i] + rest[(end / stride_) * P + (r - i - 1)]);
   }
   // Or all of it: at least r cells, as cheap as exactly r.
   if (r < stretch_cells_ && std::isfinite(last[r])) least = std::min(least, last[r] + later(j - 1, go + lag_of_[r], 0));
@@ -208,7 +217,7 @@ double StretchSchedule::later(std::size_t resets, std::size_t slice, std::ptrdif
   resets = std::min(resets, best_.size() - 1);  // at least more pairs cost at least as much
   const std::size_t r = std::min<std::size_t>(progress_cells_ - 1, static_cast<std::size_t>(std::max<std::ptrdiff_t>(0, cells)));
   if (slice >= slices()) return resets == 0 && r == 0 ? 0.0 : kInf;
-  return best_[resets][(slice / kStride) * progress_cells_ + r];
+  return best_[resets][(slice / stride_) * progress_cells_ + r];
 }
 
 double StretchSchedule::estimate(const core::State& s, double now, double progress, int resets, double first_cap,

@@ -93,6 +93,7 @@ class StretchSchedule {
   KinematicBound& kinematics_;
   double gain_, dwell_;
   double cell_ = 0.0;               // progress cell
+  std::size_t stride_ = 1;          // slices between the table's starts
   bool monotone_ = false;           // kappa, alpha, gamma >= 0: longer, later stretches cost no less
   std::size_t stretch_cells_ = 0;   // cells of one stretch (to the gain)
   std::size_t progress_cells_ = 0;  // cells of the largest progress
