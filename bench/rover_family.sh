@@ -58,7 +58,7 @@ run_one() {
 
 printf '%-26s %-10s %4s %10s %10s %9s %9s %10s %8s %-8s %-7s %7s %7s\n' problem status runs expanded generated \
   search_s peak_MB cost duration validity known gap_% threads
-echo "problem,journey_m,status,search_s,peak_mb,expanded" >"$out/scaling.csv"
+echo "problem,journey_m,status,search_s,peak_mb,expanded,gap_pct,threads" >"$out/scaling.csv"
 scaling=()
 declare -A seen=()
 for p in "$root"/problems/rover-problem.pddl "$root"/problems/rover-*.pddl; do
@@ -125,7 +125,7 @@ for p in "$root"/problems/rover-problem.pddl "$root"/problems/rover-*.pddl; do
   fi
   case $name in rover-problem|rover-[0-9]*m)
     scaling+=("$(journey "$p") $name $(status_name $first_rc) $s_med $m_med $exp $gap")
-    echo "$name,$(journey "$p"),$(status_name $first_rc),$s_med,$m_med,$exp" >>"$out/scaling.csv" ;;
+    echo "$name,$(journey "$p"),$(status_name $first_rc),$s_med,$m_med,$exp,$gap,$(json_stat "$j" .threads)" >>"$out/scaling.csv" ;;
   esac
 done
 echo "  * UPMurphi's figure is the number of reachable states it stored, not states expanded by A*."
