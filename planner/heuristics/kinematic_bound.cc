@@ -34,11 +34,31 @@ KinematicBound::KinematicBound(const KinematicChain& chain, double dt, double lo
   rest_ = table(lattice_ ? lattice_endings(0, 0, true) : box_endings(0.0), cells_);
 }
 
+KinematicBound::Range KinematicBound::lattice_range() const {
+  const double c = chain_.step_up, dv = c * dt_;
+  return {static_cast<int>(std::floor(chain_.v_max / dv + kEps)), static_cast<int>(std::ceil(chain_.a_lo / c - kEps)),
+          static_cast<int>(std::floor(chain_.a_hi / c + kEps))};
+}
+
+std::optional<std::pair<int, int>> KinematicBound::lattice_point(const core::State& s) const {
+  const double v = s.values[chain_.speed.index()], a = s.values[chain_.accel.index()];
+  const double c = chain_.step_up, dv = c * dt_;
+  const double vi = std::round(v / dv), ai = std::round(a / c);
+  const bool on = std::fabs(v - vi * dv) <= 1e-6 * (1.0 + std::fabs(v)) &&
+                  std::fabs(a - ai * c) <= 1e-6 * (1.0 + std::fabs(a)) && vi >= 0 && vi < kMaxLattice &&
+                  std::fabs(ai) < kMaxLattice;
+  if (!lattice_ || !on) return std::nullopt;
+  return std::make_pair(static_cast<int>(vi), static_cast<int>(ai));
+}
+
+bool KinematicBound::token_spent(const core::State& s) const {
+  const double t = s.time / dt_;
+  return chain_.has_token && !s.atoms[chain_.token.index()] && std::fabs(t - std::round(t)) <= 1e-6 * (1.0 + std::fabs(t));
+}
+
 KinematicBound::Endings KinematicBound::lattice_endings(int v_index, int a_index, bool command_now) const {
   const double c = chain_.step_up, dv = c * dt_;
-  const int v_top = static_cast<int>(std::floor(chain_.v_max / dv + kEps));
-  const int a_bottom = static_cast<int>(std::ceil(chain_.a_lo / c - kEps));
-  const int a_top = static_cast<int>(std::floor(chain_.a_hi / c + kEps));
+  const auto [v_top, a_bottom, a_top] = lattice_range();
   const int a_count = a_top - a_bottom + 1;
   const bool braking = !chain_.jerk_modes.empty() && chain_.jerk > 0;
   auto slot = [&](int vi, int ai) { return static_cast<std::size_t>(vi * a_count + (ai - a_bottom)); };
@@ -118,10 +138,8 @@ KinematicBound::Endings KinematicBound::lattice_endings(int v_index, int a_index
 std::vector<double> KinematicBound::lattice_accels() const {
   std::vector<double> out;
   if (!lattice_) return out;
-  const double c = chain_.step_up;
-  const int a_bottom = static_cast<int>(std::ceil(chain_.a_lo / c - kEps));
-  const int a_top = static_cast<int>(std::floor(chain_.a_hi / c + kEps));
-  for (int i = a_bottom; i <= a_top; ++i) out.push_back(i * c);
+  const Range r = lattice_range();
+  for (int i = r.a_bottom; i <= r.a_top; ++i) out.push_back(i * chain_.step_up);
   return out;
 }
 
@@ -185,26 +203,18 @@ const std::vector<double>& KinematicBound::current_table(const core::State& s) {
     for (AtomId m : chain_.jerk_modes)
       if (s.atoms[m.index()]) return scratch_ = table(braking_endings(v, a), cells_);
   std::uint64_t key;
-  if (lattice_) {
-    const double c = chain_.step_up, dv = c * dt_;
-    const double vi = std::round(v / dv), ai = std::round(a / c);
-    const bool on = std::fabs(v - vi * dv) <= 1e-6 * (1.0 + std::fabs(v)) &&
-                    std::fabs(a - ai * c) <= 1e-6 * (1.0 + std::fabs(a)) && vi >= 0 && vi < kMaxLattice &&
-                    std::fabs(ai) < kMaxLattice;
-    if (on) {
-      // At an instant whose command token is spent, a stays until the next.
-      const double t = s.time / dt_;
-      const bool spent = chain_.has_token && !s.atoms[chain_.token.index()] &&
-                         std::fabs(t - std::round(t)) <= 1e-6 * (1.0 + std::fabs(t));
-      key = static_cast<std::uint64_t>(vi) << 20 | static_cast<std::uint64_t>(ai + kMaxLattice) |
-            static_cast<std::uint64_t>(spent) << 40;
-      auto it = current_.find(key);
-      if (it == current_.end()) {
-        if (current_.size() >= kMaxTables) current_.clear();
-        it = current_.emplace(key, table(lattice_endings(static_cast<int>(vi), static_cast<int>(ai), !spent), cells_)).first;
-      }
-      return it->second;
+  if (const auto point = lattice_point(s)) {
+    const auto [vi, ai] = *point;
+    // At an instant whose command token is spent, a stays until the next.
+    const bool spent = token_spent(s);
+    key = static_cast<std::uint64_t>(vi) << 20 | static_cast<std::uint64_t>(ai + kMaxLattice) |
+          static_cast<std::uint64_t>(spent) << 40;
+    auto it = current_.find(key);
+    if (it == current_.end()) {
+      if (current_.size() >= kMaxTables) current_.clear();
+      it = current_.emplace(key, table(lattice_endings(vi, ai, !spent), cells_)).first;
     }
+    return it->second;
   }
   // Off the lattice: the box bound from the speed, rounded up.
   const double q = std::ceil(std::clamp(v, 0.0, chain_.v_max) * kQuantum);

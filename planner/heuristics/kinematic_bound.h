@@ -35,6 +35,7 @@
 #include <cstdint>
 #include <optional>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "core/task/state.h"
@@ -87,9 +88,21 @@ class KinematicBound {
   // The command lattice holds (the header comment): the stretch tables come
   // from the dynamic program, not the box.
   bool on_lattice() const { return lattice_; }
+  // The lattice's extent in steps: v in [0, v_top] (of c dt), a in
+  // [a_bottom, a_top] (of c).
+  struct Range {
+    int v_top, a_bottom, a_top;
+  };
+  Range lattice_range() const;
   // The accelerations of the lattice, a_lo to a_hi in command steps (empty
   // off the lattice).
   std::vector<double> lattice_accels() const;
+  // State s's (v, a) in lattice steps, when it is a lattice point (within
+  // 1e-6 relative; v >= 0).
+  std::optional<std::pair<int, int>> lattice_point(const core::State& s) const;
+  // s is at a decision instant whose command token is spent: no command
+  // before the next instant.
+  bool token_spent(const core::State& s) const;
   double grid() const { return grid_; }
   // Least time to cover `length` from rest to rest (tests).
   double rest_time(double length) const;

@@ -276,20 +276,27 @@ void ProgressBound::rate_lines(Slice& out) {
   }
 }
 
-ProgressBound::Slice ProgressBound::slice(const ProgressFluent& c, std::size_t goal, double t0, double t1) {
-  Slice out;
-  out.t0 = t0;
-  out.t1 = t1;
-  slice_box(goal, t0, t1);
+// The rates of box_ per piece and member (kappa, rho, mode_rate, pieces_).
+ProgressBound::Slice ProgressBound::box_rates(const ProgressFluent& c, const std::vector<core::AtomId>& members,
+                                              int pieces) {
   IntervalContext ctx{box_, Interval::everything(), Interval::everything(), &task_.externals};
-  std::vector<core::AtomId> members;
-  if (modes_) members = *modes_;
-  else members.push_back(core::AtomId());  // one pseudo-mode: nothing known
+  Slice out;
   out.kappa = kInf;
   out.mode_rate.assign(members.size(), kInf);
   out.progresses.assign(members.size(), 0);
   pieces_.clear();
-  piece_rates(c, ctx, members, out, kPieces);
+  piece_rates(c, ctx, members, out, pieces);
+  return out;
+}
+
+ProgressBound::Slice ProgressBound::slice(const ProgressFluent& c, std::size_t goal, double t0, double t1) {
+  slice_box(goal, t0, t1);
+  std::vector<core::AtomId> members;
+  if (modes_) members = *modes_;
+  else members.push_back(core::AtomId());  // one pseudo-mode: nothing known
+  Slice out = box_rates(c, members, kPieces);
+  out.t0 = t0;
+  out.t1 = t1;
   rate_lines(out);
   return out;
 }
@@ -298,7 +305,6 @@ RateHull ProgressBound::hull_with(const ProgressFluent& c, std::size_t goal, con
                                   double value) {
   slice_box(goal, sl.t0, sl.t1);
   box_[fixed.index()] = Interval::point(value);
-  IntervalContext ctx{box_, Interval::everything(), Interval::everything(), &task_.externals};
   std::vector<core::AtomId> members;
   if (modes_) {
     for (std::size_t mi = 0; mi < modes_->size(); ++mi)
@@ -306,12 +312,7 @@ RateHull ProgressBound::hull_with(const ProgressFluent& c, std::size_t goal, con
   } else {
     members.push_back(core::AtomId());
   }
-  Slice out;
-  out.kappa = kInf;
-  out.mode_rate.assign(members.size(), kInf);
-  out.progresses.assign(members.size(), 0);
-  pieces_.clear();
-  piece_rates(c, ctx, members, out, kAccelPieces);
+  Slice out = box_rates(c, members, kAccelPieces);
   // The floor: the least rate of any mode, at any value of the fluent.
   out.mode_rate.assign(1, *std::min_element(sl.mode_rate.begin(), sl.mode_rate.end()));
   rate_lines(out);

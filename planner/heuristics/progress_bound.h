@@ -88,6 +88,7 @@ class ProgressBound {
 
   const std::vector<ProgressFluent>& fluents() const { return progress_.fluents; }
   Slice slice(const ProgressFluent& c, std::size_t goal, double t0, double t1);
+  Slice box_rates(const ProgressFluent& c, const std::vector<core::AtomId>& members, int pieces);
   // The hull of slice `sl` with fluent `fixed` held at `value` (per command
   // lattice acceleration, stretch_cost.h): only the modes where x progressed
   // in `sl` are evaluated again; the floor stays sl's.

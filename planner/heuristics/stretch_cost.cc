@@ -105,9 +105,8 @@ StretchCost::StretchCost(const KinematicBound& kinematics, double width, const s
   if (!kin_.on_lattice() || !(width_ > 0) || !(dt_ > 0) || hulls.empty() || cells_ < 2 || !(cell_ > 0)) return;
   dv_ = c_ * dt_;
   unit_ = 0.5 * c_ * dt_ * dt_;
-  v_top_ = static_cast<int>(std::floor(chain.v_max / dv_ + kEps));
-  a_bottom_ = static_cast<int>(std::ceil(chain.a_lo / c_ - kEps));
-  a_top_ = static_cast<int>(std::floor(chain.a_hi / c_ + kEps));
+  const KinematicBound::Range range = kin_.lattice_range();
+  v_top_ = range.v_top, a_bottom_ = range.a_bottom, a_top_ = range.a_top;
   braking_ = !chain.jerk_modes.empty() && chain.jerk > 0;
   jerk_ = chain.jerk;
   v_max_ = chain.v_max;
@@ -316,13 +315,20 @@ void StretchCost::table(std::size_t q, int vi, int ai, bool command, double need
                         std::vector<double>& out) {
   out.assign(cells_, kInf);
   if (q >= instants_) return;
-  if (command) {
-    const std::size_t at = row(q, vi, ai);
-    for (std::size_t k = 0; k < kTables; ++k)
-      if (!w_[k].empty()) scratch_[k].assign(w_[k].begin() + static_cast<std::ptrdiff_t>(at),
-                                             w_[k].begin() + static_cast<std::ptrdiff_t>(at + units_ + 1));
-  } else {
-    row_at(q, vi, ai, 0, 0);  // no command before the next instant: a stays
+  // estimate() asks twice per state (before a dwell, before the goal):
+  // the rows are the same.
+  const std::uint64_t key = ((static_cast<std::uint64_t>(q) * vs_ + static_cast<std::uint64_t>(vi)) * as_ +
+                             static_cast<std::uint64_t>(ai - a_bottom_)) * 2 + (command ? 1 : 0);
+  if (key != rows_key_) {
+    if (command) {
+      const std::size_t at = row(q, vi, ai);
+      for (std::size_t k = 0; k < kTables; ++k)
+        if (!w_[k].empty()) scratch_[k].assign(w_[k].begin() + static_cast<std::ptrdiff_t>(at),
+                                               w_[k].begin() + static_cast<std::ptrdiff_t>(at + units_ + 1));
+    } else {
+      row_at(q, vi, ai, 0, 0);  // no command before the next instant: a stays
+    }
+    rows_key_ = key;
   }
   const std::size_t from = static_cast<std::size_t>(std::clamp(std::floor(need / unit_ + kEps), 0.0, static_cast<double>(units_)));
   // Braking only once `need` is covered; before a dwell only braking leads
@@ -368,9 +374,10 @@ bool StretchCost::current(const core::State& s, double now, After next, std::vec
     for (std::size_t j = 0; j <= top; ++j) out[j] = cost;
     return true;
   }
-  const double vi = std::round(v / dv_), ai = std::round(a / c_);
-  const bool on = std::fabs(v - vi * dv_) <= 1e-6 * (1.0 + std::fabs(v)) && std::fabs(a - ai * c_) <= 1e-6 * (1.0 + std::fabs(a));
-  if (!on || vi < 0 || vi > v_top_ || ai < a_bottom_ || ai > a_top_) return false;
+  const auto point = kin_.lattice_point(s);
+  if (!point) return false;
+  const auto [vi, ai] = *point;
+  if (vi > v_top_ || ai < a_bottom_ || ai > a_top_) return false;
   const double qi = std::round(now / dt_);
   double q;
   if (std::fabs(now - qi * dt_) <= 1e-6 * (1.0 + std::fabs(now))) q = qi;
@@ -378,8 +385,7 @@ bool StretchCost::current(const core::State& s, double now, After next, std::vec
   else return false;
   const double need = braking_entry_.known ? braking_entry_.threshold - s.values[braking_entry_.companion.index()] : 0.0;
   // At an instant whose command token is spent, a stays until the next.
-  const bool command = !(chain.has_token && q == qi && !s.atoms[chain.token.index()]);
-  table(static_cast<std::size_t>(std::max(0.0, q)), static_cast<int>(vi), static_cast<int>(ai), command, need, next, out);
+  table(static_cast<std::size_t>(std::max(0.0, q)), vi, ai, !kin_.token_spent(s), need, next, out);
   return true;
 }
 

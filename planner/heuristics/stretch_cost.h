@@ -48,6 +48,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <utility>
 #include <vector>
 
@@ -143,6 +144,7 @@ class StretchCost {
   std::array<std::vector<float>, kTables> w_;
   std::array<std::vector<double>, kTables> scratch_;  // one row per table (backward(), table())
   std::vector<double> ends_;
+  std::uint64_t rows_key_ = ~std::uint64_t{0};  // the (q, v, a, command) scratch_ holds, for table()
   BrakingEntry braking_entry_;
 };
 

@@ -24,6 +24,18 @@ core::Task load_rover() {
   return std::move(*task);
 }
 
+// The plan scheduled for VAL at epsilon 1 ms is written as `text` and holds
+// in VAL's reading as written (no fitting).
+void expect_written_and_valid(const core::Task& task, const std::vector<PlanStep>& plan, const std::string& text) {
+  std::vector<WrittenStep> steps = schedule_for_val(task, plan, 0.001);
+  std::ostringstream out;
+  write_plan(out, steps, time_decimals(0.001));
+  EXPECT_EQ(out.str(), text);
+  core::SimOptions so;
+  so.ordering = core::Ordering::VAL;
+  EXPECT_TRUE(fit_to_val(task, steps, so, 0.001, 0).valid());
+}
+
 TEST(PlanWriter, SameInstantStepsAreSpreadAndFollowTriggeredEvents) {
   core::Task task = load_rover();
   auto action = [&](const std::string& name) {
@@ -111,16 +123,10 @@ TEST(PlanWriter, StepsAfterADurativeEndFollowItsWrittenEnd) {
   };
   std::vector<PlanStep> plan = {
       {0.0, run("run p1 p2"), false}, {1.0, run("run p2 p3"), false}, {2.0, run("run p3 p4"), false}};
-  std::vector<WrittenStep> steps = schedule_for_val(task, plan, 0.001);
-  std::ostringstream out;
-  write_plan(out, steps, time_decimals(0.001));
-  EXPECT_EQ(out.str(),
-            "0.000: (run p1 p2) [1.000]\n"
-            "1.001: (run p2 p3) [1.000]\n"
-            "2.002: (run p3 p4) [1.000]\n");
-  core::SimOptions so;
-  so.ordering = core::Ordering::VAL;
-  EXPECT_TRUE(fit_to_val(task, steps, so, 0.001, 0).valid());
+  expect_written_and_valid(task, plan,
+                           "0.000: (run p1 p2) [1.000]\n"
+                           "1.001: (run p2 p3) [1.000]\n"
+                           "2.002: (run p3 p4) [1.000]\n");
 }
 
 // [OpenEndKeepsDuration] The heater heated twice for 2 s (a plan as cheap as
@@ -137,16 +143,10 @@ TEST(PlanWriter, AnOpenStartWrittenLateEndsLateKeepingItsDuration) {
   const core::Snap seal = core::Snap::action(core::ActionId(0));
   std::vector<PlanStep> plan = {{0.0, heat, false}, {2.0, cool, false}, {2.0, heat, false},
                                 {4.0, cool, false}, {4.0, seal, false}};
-  std::vector<WrittenStep> steps = schedule_for_val(task, plan, 0.001);
-  std::ostringstream out;
-  write_plan(out, steps, time_decimals(0.001));
-  EXPECT_EQ(out.str(),
-            "0.000: (heat) [2.000]\n"
-            "2.001: (heat) [2.000]\n"
-            "4.002: (seal)\n");
-  core::SimOptions so;
-  so.ordering = core::Ordering::VAL;
-  EXPECT_TRUE(fit_to_val(task, steps, so, 0.001, 0).valid());
+  expect_written_and_valid(task, plan,
+                           "0.000: (heat) [2.000]\n"
+                           "2.001: (heat) [2.000]\n"
+                           "4.002: (seal)\n");
 }
 
 }  // namespace
