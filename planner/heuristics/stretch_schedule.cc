@@ -9,26 +9,23 @@ namespace pddl::planner {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr std::size_t kCellsPerStretch = 256;
-// The table keeps starts every stride_ slices: 1, or more where the table
-// would otherwise fall below kWantCells cells a stretch (a long journey),
-// as long as a dwell spans a stride.
+constexpr std::size_t kMinCellsPerStretch = 8;
+// Off the lattice the table keeps starts every stride_ slices: 1, or more
+// where it would otherwise fall below kWantCells cells a stretch (a long
+// journey), as long as a dwell spans a stride.
 constexpr std::size_t kWantCells = 64;
 constexpr std::size_t kCurrentStep = 1;  // cells between the current stretch's candidates
-// The pairs table holds (resets + 1) x rows x progress cells doubles: on a
-// long journey (the 50 m rover: 39 resets, 4096 slices, 5000 cm) that is
-// over 10 GB at 256 cells a stretch. Coarser cells keep it within the
-// budget; progress is still rounded down, so the bound stays admissible,
-// only less tight.
+// The pairs table holds layers x rows x progress cells doubles and takes
+// about as many times the cells of a stretch steps to fill. Both are
+// bounded (the 50 m rover: 1,500 instants, 5,000 cm): finer cells first,
+// then more layers ("at least j pairs" beyond the progress' own count
+// only matter where the cells' rounding would let a plan reset less).
 constexpr double kTableBudget = 1 << 26;  // doubles (512 MB)
-constexpr std::size_t kMinCellsPerStretch = 8;
-
-std::size_t cells_per_stretch(std::size_t rows, int max_resets, double max_progress, double gain) {
-  const double stretches = std::ceil(max_progress / gain) + 2;
-  const double per_cell = static_cast<double>(std::max(max_resets, 1) + 1) * static_cast<double>(rows) * stretches;
-  const double fit = std::floor(kTableBudget / per_cell);
-  return static_cast<std::size_t>(std::clamp(fit, static_cast<double>(kMinCellsPerStretch),
-                                             static_cast<double>(kCellsPerStretch)));
-}
+constexpr double kFillBudget = 2e9;       // inner steps of fill_table()
+// Instants of the lattice as the table's rows, up to this many.
+constexpr std::size_t kMaxInstantRows = 1 << 14;
+// A located event may leave a time a hair past the instant a bound says.
+constexpr double kInstantSlack = 1e-6;
 }  // namespace
 
 StretchSchedule::StretchSchedule(SliceRates rates, KinematicBound& kinematics, double gain, double dwell_seconds,
@@ -36,17 +33,6 @@ StretchSchedule::StretchSchedule(SliceRates rates, KinematicBound& kinematics, d
     : rates_(std::move(rates)), kinematics_(kinematics), gain_(gain), dwell_(dwell_seconds), braking_(braking) {
   const std::size_t n = slices();
   const double w = rates_.width;
-  const std::size_t lag_slices = static_cast<std::size_t>(std::floor(dwell_ / w + 1e-9));
-  auto cells_at = [&](std::size_t stride) {
-    return cells_per_stretch((n + stride - 1) / stride, max_resets, max_progress, gain_);
-  };
-  stride_ = 1;
-  while (cells_at(stride_) < kWantCells && 2 * stride_ <= lag_slices) stride_ *= 2;
-  const std::size_t cells = cells_at(stride_);
-  cell_ = gain_ / static_cast<double>(cells);
-  stretch_cells_ = cells + 1;
-  progress_cells_ = static_cast<std::size_t>(std::ceil(max_progress / cell_)) + 2;
-  max_resets_ = static_cast<std::size_t>(std::max(0, max_resets));
   monotone_ = true;
   for (std::size_t i = 0; i < n; ++i) {
     monotone_ = monotone_ && rates_.kappa[i] >= 0.0;
@@ -58,107 +44,161 @@ StretchSchedule::StretchSchedule(SliceRates rates, KinematicBound& kinematics, d
     dwell_prefix_[i + 1] = dwell_prefix_[i] + rates_.dwell[i] * w;
     for (std::size_t j = 0; j < kRateLines; ++j) alpha_prefix_[j][i + 1] = alpha_prefix_[j][i] + rates_.alpha[j][i] * w;
   }
+  // [RestStartsOnAnInstant] On the lattice a stretch from rest moves only
+  // once a command has changed a, at a decision instant; with every rate
+  // non-negative (monotone_) the wait before it costs no less than nothing.
+  // So its start is rounded up to the instant, and the table's rows are the
+  // instants. Elsewhere rows are slices (every stride_), starts rounded down.
+  const double dt = kinematics_.step();
+  const double horizon = static_cast<double>(n) * w;
+  instant_rows_ = kinematics_.on_lattice() && monotone_ && dt > 0.0 && horizon / dt <= kMaxInstantRows;
+  if (instant_rows_) {
+    row_step_ = dt;
+    // Instants 0, dt, ... up to the last slice's end: one there may still
+    // start a stretch that makes no progress (the goal's action at once).
+    rows_ = static_cast<std::size_t>(std::floor(horizon / dt + 1e-9)) + 1;
+    size_table(rows_, max_resets, max_progress);
+  } else {
+    const std::size_t lag_slices = static_cast<std::size_t>(std::floor(dwell_ / w + 1e-9));
+    stride_ = 1;
+    for (;;) {
+      rows_ = (n + stride_ - 1) / stride_;
+      size_table(rows_, max_resets, max_progress);
+      if (stretch_cells_ - 1 >= kWantCells || 2 * stride_ > lag_slices) break;
+      stride_ *= 2;
+    }
+    row_step_ = w * static_cast<double>(stride_);
+  }
   rest_time_.resize(stretch_cells_);
   for (std::size_t i = 0; i < stretch_cells_; ++i) rest_time_[i] = kinematics_.rest_time(static_cast<double>(i) * cell_);
   rest_env_ = kinematics_.rest_envelope(w, n);
+  dwell_from_.resize(n);
+  for (std::size_t k = 0; k < n; ++k) dwell_from_[k] = dwell_at(static_cast<double>(k) * w, dwell_);
   fill_costs();
+  fill_table();
+}
 
-  // best_[j][row * P + r]: the least cost of at least j dwell-and-stretch
-  // pairs from the row's slice covering r cells. At least j pairs are one
-  // pair, then at least j - 1 more (at least one more while progress is
-  // left); at least none covering r > 0 cells is at least one. Each pair
-  // ends in a later slice than it starts (the dwell lasts a slice or more),
-  // so the rows are filled from the deadline backwards. Starts are kept every
-  // stride_ slices: a start is rounded down to one (earlier, so no dearer:
-  // every cost is non-decreasing in time).
-  const std::size_t P = progress_cells_;
-  const std::size_t lag = static_cast<std::size_t>(std::floor(dwell_ / w + 1e-9));
-  const std::size_t rows = (n + stride_ - 1) / stride_;
-  best_.assign(std::max<std::size_t>(max_resets_, 1) + 1, std::vector<double>(rows * P, kInf));
-  if (lag < stride_) {
-    // A dwell shorter than a row of slices: nothing is known beyond "no pairs".
-    for (std::size_t row = 0; row < rows; ++row) best_[0][row * P] = 0.0;
-    return;
+void StretchSchedule::size_table(std::size_t rows, int max_resets, double max_progress) {
+  const double want = static_cast<double>(std::max(max_resets, 1));
+  std::size_t cells = kCellsPerStretch;
+  double layers = 1.0;
+  for (;; cells /= 2) {
+    const double progress = std::ceil(max_progress / (gain_ / static_cast<double>(cells))) + 2.0;
+    const double entries = static_cast<double>(rows) * progress;
+    layers = std::min({want, std::floor(kTableBudget / entries),
+                       std::floor(kFillBudget / (entries * static_cast<double>(cells)))});
+    if (layers >= 1.0 || cells / 2 < kMinCellsPerStretch) break;
   }
-  // Slices from a stretch's start to its earliest end, per cell.
-  lag_of_.resize(stretch_cells_);
-  for (std::size_t i = 0; i < stretch_cells_; ++i) {
-    const double t = rest_time_[i] / w;
-    lag_of_[i] = std::isfinite(t) ? static_cast<std::size_t>(std::floor(t)) : n;
-  }
-  const std::size_t deepest = best_.size() - 1;
-  for (std::size_t row = rows; row-- > 0;) {
-    const std::size_t s = row * stride_;
-    const double dwell = dwell_cost(s, dwell_);
-    const std::size_t go = s + lag;
-    for (std::size_t j = deepest; j >= 1; --j) {
-      double* out = &best_[j][row * P];
-      if (!std::isfinite(dwell) || go >= n) continue;  // stays +inf
-      for (std::size_t r = 0; r < P; ++r) out[r] = dwell + stretch_then(go, r, j);
+  layers_ = static_cast<std::size_t>(std::max(1.0, layers));
+  cell_ = gain_ / static_cast<double>(cells);
+  stretch_cells_ = cells + 1;
+  progress_cells_ = static_cast<std::size_t>(std::ceil(max_progress / cell_)) + 2;
+}
+
+std::size_t StretchSchedule::start_row(double t) const {
+  t = std::max(0.0, t);
+  const double q = instant_rows_ ? std::ceil(t / row_step_ - kInstantSlack) : std::floor(t / row_step_);
+  return q >= static_cast<double>(rows_) ? rows_ : static_cast<std::size_t>(q);
+}
+
+// best_[j - 1][row * P + r]: a stretch from rest moving from the row's time
+// (or later) covering [i, i + 1) cells, less than r, then at least
+// max(j - 1, 1) pairs covering the rest (a dwell from its earliest end,
+// T(i) after its start, then the next stretch from the row at or after the
+// dwell's end); or all r cells, then at least j - 1 pairs covering nothing.
+// Each pair's next row is later than its first (a dwell lasts a row or
+// more), so rows are filled from the deadline backwards; each row is then
+// made no dearer than the next (a stretch may start later than its row).
+void StretchSchedule::fill_table() {
+  const std::size_t P = progress_cells_, C = stretch_cells_;
+  best_.assign(layers_, std::vector<double>(rows_ * P, kInf));
+  // A dwell shorter than a row: the table cannot move on from a row. Then
+  // nothing is known of the pairs but that, with every rate non-negative,
+  // they cost no less than nothing (estimate() gives up otherwise).
+  table_known_ = row_step_ > 0.0 && (instant_rows_ ? dwell_ > kInstantSlack * row_step_ : dwell_ >= row_step_ * (1.0 - 1e-9));
+  if (!table_known_) return;
+  std::vector<double> head(C), last_dwell(C);
+  std::vector<std::size_t> next(C);
+  for (std::size_t row = rows_; row-- > 0;) {
+    const double t = row_time(row);
+    const double* mid = &mid_cost_[row * C];
+    for (std::size_t i = 0; i < C; ++i) {
+      const double end = t + rest_time_[i];
+      const double dwell = std::isfinite(end) ? dwell_at(end, dwell_) : kInf;
+      head[i] = mid[i] + dwell;
+      next[i] = std::isfinite(dwell) ? std::max(row + 1, start_row(end + dwell_)) : rows_;
     }
-    // At least no pairs: nothing if nothing is left, else at least one.
-    best_[0][row * P] = 0.0;
-    for (std::size_t r = 1; r < P; ++r) best_[0][row * P + r] = best_[1][row * P + r];
+    for (std::size_t j = layers_; j >= 1; --j) {
+      double* out = &best_[j - 1][row * P];
+      const double* lastc = j == 1 ? &cost_[row * C] : mid;
+      const std::vector<double>& rest = best_[std::max<std::size_t>(j - 1, 1) - 1];
+      for (std::size_t r = 0; r < P; ++r) {
+        double least = kInf;
+        const std::size_t top = std::min(r, C);
+        for (std::size_t i = 0; i < top; ++i) {
+          if (!std::isfinite(head[i]) || next[i] >= rows_) break;  // longer stretches only end later
+          least = std::min(least, head[i] + rest[next[i] * P + (r - i - 1)]);
+        }
+        if (r < C && std::isfinite(lastc[r])) least = std::min(least, lastc[r] + later(j - 1, t + rest_time_[r], 0));
+        out[r] = least;
+        // Covering more costs no less (monotone_): the rest of the row stays +inf.
+        if (!std::isfinite(least) && monotone_ && r > 0) break;
+      }
+      if (row + 1 < rows_) {
+        const double* after = &best_[j - 1][(row + 1) * P];
+        for (std::size_t r = 0; r < P; ++r) out[r] = std::min(out[r], after[r]);
+      }
+    }
   }
 }
 
-// cost_ and mid_cost_: per start slice and length, the larger of the lines'
-// bound and [TrajectoryCost].
+// cost_ and mid_cost_: per row and length, the larger of the lines' bound
+// and [TrajectoryCost], for a stretch from rest starting at the row's time.
 void StretchSchedule::fill_costs() {
   const std::size_t n = slices();
   const double w = rates_.width;
-  cost_.assign(n * stretch_cells_, kInf);
+  cost_.assign(rows_ * stretch_cells_, kInf);
   if (!rates_.hulls.empty() && kinematics_.on_lattice()) {
     trajectory_.emplace(kinematics_, w, rates_.hulls, rates_.accel_hulls, cell_, stretch_cells_, braking_);
     if (!trajectory_->usable()) trajectory_.reset();
     rates_.hulls = {};  // sampled into the trajectory's tables
     rates_.accel_hulls = {};
   }
-  mid_cost_.assign(n * stretch_cells_, kInf);
+  mid_cost_.assign(rows_ * stretch_cells_, kInf);
   std::vector<double> row;
-  for (std::size_t s = 0; s < n; ++s) {
-    stretch_costs(s, rest_env_, rest_time_, stretch_cells_, row, cell_, static_cast<double>(s) * w);
+  for (std::size_t r = 0; r < rows_; ++r) {
+    const double t = row_time(r);
+    const std::size_t s = std::min(n - 1, static_cast<std::size_t>(std::floor(t / w)));  // the slice holding t
+    stretch_costs(s, rest_env_, rest_time_, stretch_cells_, row, cell_, t);
     std::vector<double> mid = row;
     if (trajectory_) {
-      trajectory_->from_rest(static_cast<double>(s) * w, After::kGoal, own_);
-      for (std::size_t i = 0; i < stretch_cells_; ++i) row[i] = std::max(row[i], own_[i]);
-      trajectory_->from_rest(static_cast<double>(s) * w, After::kDwell, own_);
-      for (std::size_t i = 0; i < stretch_cells_; ++i) mid[i] = std::max(mid[i], own_[i]);
+      // Cell 0 (no progress) is the lines' 0: past the program's last
+      // instant it says +inf for every cell.
+      trajectory_->from_rest(t, After::kGoal, own_);
+      for (std::size_t i = 1; i < stretch_cells_; ++i) row[i] = std::max(row[i], own_[i]);
+      trajectory_->from_rest(t, After::kDwell, own_);
+      for (std::size_t i = 1; i < stretch_cells_; ++i) mid[i] = std::max(mid[i], own_[i]);
     }
-    std::copy(row.begin(), row.end(), cost_.begin() + static_cast<std::ptrdiff_t>(s * stretch_cells_));
-    std::copy(mid.begin(), mid.end(), mid_cost_.begin() + static_cast<std::ptrdiff_t>(s * stretch_cells_));
+    std::copy(row.begin(), row.end(), cost_.begin() + static_cast<std::ptrdiff_t>(r * stretch_cells_));
+    std::copy(mid.begin(), mid.end(), mid_cost_.begin() + static_cast<std::ptrdiff_t>(r * stretch_cells_));
   }
 
-}
-
-double StretchSchedule::stretch_then(std::size_t go, std::size_t r, std::size_t j) const {
-  const std::size_t n = slices(), P = progress_cells_;
-  const double* cost = &mid_cost_[go * stretch_cells_];  // a dwell follows
-  const double* last = j - 1 == 0 ? &cost_[go * stretch_cells_] : cost;
-  const std::vector<double>& rest = best_[std::max<std::size_t>(j - 1, 1)];  // pairs after a stretch that leaves progress
-  double least = kInf;
-  // The stretch covers [i, i + 1) cells, less than r: the rest is for at
-  // least max(j - 1, 1) pairs after it.
-  const std::size_t top = std::min(r, stretch_cells_);
-  for (std::size_t i = 0; i < top; ++i) {
-    if (!std::isfinite(cost[i])) break;  // longer stretches only end later
-    const std::size_t end = go + lag_of_[i];
-    if (end >= n) break;                 // no time for the pairs after it
-    least = std::min(least, cost[i] + rest[(end / stride_) * P + (r - i - 1)]);
-  }
-  // Or all of it: at least r cells, as cheap as exactly r.
-  if (r < stretch_cells_ && std::isfinite(last[r])) least = std::min(least, last[r] + later(j - 1, go + lag_of_[r], 0));
-  return least;
 }
 
 bool StretchSchedule::current_own(const core::State& s, double now, After next) {
   return trajectory_ && trajectory_->current(s, now, next, own_);
 }
 
-double StretchSchedule::dwell_cost(std::size_t start, double seconds) const {
-  const std::size_t end = start + static_cast<std::size_t>(std::floor(seconds / rates_.width + 1e-9));
-  if (end > slices()) return kInf;
-  return dwell_prefix_[end] - dwell_prefix_[start];
+double StretchSchedule::dwell_at(double t, double seconds) const {
+  const double w = rates_.width;
+  const double end = std::max(0.0, t) + seconds;
+  if (end > static_cast<double>(slices()) * w * (1.0 + 1e-12)) return kInf;
+  auto at = [&](double x) {
+    const double q = std::clamp(x / w, 0.0, static_cast<double>(slices()));
+    const std::size_t k = std::min(static_cast<std::size_t>(std::floor(q)), slices() - 1);
+    return dwell_prefix_[k] + rates_.dwell[k] * (q - static_cast<double>(k)) * w;
+  };
+  return at(end) - at(std::max(0.0, t));
 }
 
 double StretchSchedule::line_time(std::size_t j, double t0, double t1) const {
@@ -213,31 +253,36 @@ void StretchSchedule::stretch_costs(std::size_t start, const std::vector<double>
   }
 }
 
-double StretchSchedule::later(std::size_t resets, std::size_t slice, std::ptrdiff_t cells) const {
-  resets = std::min(resets, best_.size() - 1);  // at least more pairs cost at least as much
+double StretchSchedule::later(std::size_t resets, double t, std::ptrdiff_t cells, double seconds) const {
+  if (seconds < 0.0) seconds = dwell_;
   const std::size_t r = std::min<std::size_t>(progress_cells_ - 1, static_cast<std::size_t>(std::max<std::ptrdiff_t>(0, cells)));
-  if (slice >= slices()) return resets == 0 && r == 0 ? 0.0 : kInf;
-  return best_[resets][(slice / stride_) * progress_cells_ + r];
+  if (resets == 0 && r == 0) return 0.0;
+  if (best_.empty()) return kInf;
+  // At least more pairs cost at least as much; none covering something is at least one.
+  const std::size_t j = std::clamp<std::size_t>(resets, 1, layers_);
+  if (!table_known_) return 0.0;  // every cost is non-negative (fill_table())
+  t = std::max(0.0, t);
+  // A whole dwell from t costs no less than one from the start of t's slice.
+  const std::size_t k = static_cast<std::size_t>(std::floor(t / rates_.width));
+  const double dwell = seconds != dwell_ ? dwell_at(t, seconds) : k < dwell_from_.size() ? dwell_from_[k] : kInf;
+  if (!std::isfinite(dwell)) return kInf;
+  const std::size_t row = start_row(t + seconds);
+  if (row >= rows_) return kInf;
+  return dwell + best_[j - 1][row * progress_cells_ + r];
 }
 
 double StretchSchedule::estimate(const core::State& s, double now, double progress, int resets, double first_cap,
                                  bool in_dwell, double dwell_left) {
   if (!(progress > 0.0)) return 0.0;
+  if (!table_known_ && !monotone_) return 0.0;
   const double w = rates_.width;
   const std::size_t n = slices();
   const std::size_t here = static_cast<std::size_t>(std::max(0.0, std::floor(now / w)));
   if (here >= n) return kInf;
   const std::ptrdiff_t need = static_cast<std::ptrdiff_t>(std::floor(progress / cell_));
   const std::size_t k = static_cast<std::size_t>(std::max(0, resets));
-  if (in_dwell && k >= 1) {
-    // The dwell now, then a stretch from rest, then k - 1 more pairs.
-    const double dwell = dwell_cost(here, dwell_left);
-    const std::size_t go = here + static_cast<std::size_t>(std::floor(dwell_left / w + 1e-9));
-    if (!std::isfinite(dwell) || go >= n) return kInf;
-    const std::size_t r = std::min<std::size_t>(progress_cells_ - 1, static_cast<std::size_t>(std::max<std::ptrdiff_t>(0, need)));
-    const double least = dwell + stretch_then(go, r, k);
-    return least;
-  }
+  // The dwell now (dwell_left of it), then a stretch from rest, then k - 1 more pairs.
+  if (in_dwell && k >= 1) return later(k, now, need, dwell_left);
   // The current stretch, then k (or more) pairs. If it covers less than
   // the progress, [i, i + 1) cells, something is left: at least one pair.
   const std::vector<double>& env = kinematics_.progress_envelope(s, w, n - here);
@@ -275,8 +320,7 @@ double StretchSchedule::estimate(const core::State& s, double now, double progre
     const double length = static_cast<double>(i) * cell_;
     if (length >= progress) break;
     if (!std::isfinite(costs_[p])) break;
-    const std::size_t end = here + static_cast<std::size_t>(std::floor(times_[p] / w));
-    least = std::min(least, costs_[p] + later(after, end, need - static_cast<std::ptrdiff_t>(i + kCurrentStep)));
+    least = std::min(least, costs_[p] + later(after, now + times_[p], need - static_cast<std::ptrdiff_t>(i + kCurrentStep)));
   }
   // Or all of the progress in the current stretch.
   if (progress <= first_cap) {
@@ -294,7 +338,7 @@ double StretchSchedule::estimate(const core::State& s, double now, double progre
       if (current_own(s, now, k >= 1 ? After::kDwell : After::kGoal))
         c = std::max(c, own_[std::min(own_.size() - 1, static_cast<std::size_t>(std::floor(progress / cell_)))]);
     }
-    if (std::isfinite(c)) least = std::min(least, c + later(k, here + static_cast<std::size_t>(std::floor(t / w)), 0));
+    if (std::isfinite(c)) least = std::min(least, c + later(k, now + t, 0));
   }
   return least;
 }

@@ -20,12 +20,16 @@
 //    as U allows); or, by the slices' lines R >= alpha + gamma rho, at least
 //    alpha over its T(l) seconds plus gamma over its progress. The larger.
 // The bound is the least, over the split l0, l1, ..., of the sum: a dynamic
-// program over (start slice, progress left, resets left), precomputed for
-// the stretches from rest, with only the current stretch evaluated per
-// state. Every rounding (slice starts, progress cells) goes towards an
-// earlier start and less progress, so towards a smaller bound. The table
-// holds "at least j pairs", so plans that reset more often than they must
-// are covered too.
+// program over (start, progress left, resets left), precomputed for the
+// stretches from rest, with only the current stretch evaluated per state.
+// [RestStartsOnAnInstant] On the command lattice a stretch from rest makes
+// no progress before a command changes a, at a decision instant: the
+// table's starts are the instants, and a dwell ending at t is followed by a
+// stretch from the first instant at or after t. Off the lattice the starts
+// are slices, rounded down. Every other rounding (progress cells) goes
+// towards less progress, so towards a smaller bound. The table holds "at
+// least j pairs" (up to a number its budget allows, then "at least that
+// many"), so plans that reset more often than they must are covered too.
 #pragma once
 
 #include <array>
@@ -81,34 +85,50 @@ class StretchSchedule {
                      double until = 0.0) const;
   // Sum of line j's intercept over [t0, t1] seconds, slices taken pro rata.
   double line_time(std::size_t j, double t0, double t1) const;
-  double dwell_cost(std::size_t start, double seconds) const;
-  // A stretch from rest starting at slice go covering r cells, then at least
-  // j - 1 more pairs (at least one more while progress is left). Reads rows
-  // of best_ after go's only.
-  double stretch_then(std::size_t go, std::size_t r, std::size_t j) const;
-  // Least cost of at least `resets` pairs from slice, covering cells.
-  double later(std::size_t resets, std::size_t slice, std::ptrdiff_t cells) const;
+  // Least cost of at least `resets` dwell-and-stretch pairs whose first
+  // dwell starts at `t` or later, covering `cells` ([RestStartsOnAnInstant]:
+  // on the lattice the stretch after it moves from the first decision
+  // instant at or after the dwell's end). `seconds`: the first dwell's
+  // length (negative: a whole dwell).
+  double later(std::size_t resets, double t, std::ptrdiff_t cells, double seconds = -1.0) const;
+  // The dwell of `seconds` from t, its rate summed pro rata over the slices
+  // (+inf past the deadline).
+  double dwell_at(double t, double seconds) const;
+  // The table's row for a stretch from rest that may start moving no
+  // earlier than t: the first instant at or after t on the lattice, else
+  // the row of starts at or before t.
+  std::size_t start_row(double t) const;
+  double row_time(std::size_t row) const { return static_cast<double>(row) * row_step_; }
+  // The table's parameters for `rows` rows: cells a stretch and pair layers.
+  void size_table(std::size_t rows, int max_resets, double max_progress);
+  void fill_table();
 
   SliceRates rates_;
   KinematicBound& kinematics_;
   double gain_, dwell_;
   double cell_ = 0.0;               // progress cell
-  std::size_t stride_ = 1;          // slices between the table's starts
+  std::size_t stride_ = 1;          // slices between the table's starts (off the lattice)
+  bool instant_rows_ = false;       // the table's rows are the decision instants
+  double row_step_ = 0.0;           // seconds between the table's rows
+  std::size_t rows_ = 0;
+  std::size_t layers_ = 1;          // "at least j pairs" kept for j = 1 .. layers_
+  bool table_known_ = false;        // the table says more than "pairs cost at least nothing"
   bool monotone_ = false;           // kappa, alpha, gamma >= 0: longer, later stretches cost no less
   std::size_t stretch_cells_ = 0;   // cells of one stretch (to the gain)
   std::size_t progress_cells_ = 0;  // cells of the largest progress
-  std::size_t max_resets_ = 0;
   std::vector<double> dwell_prefix_;                              // per slice boundary: sum of rate * width
+  std::vector<double> dwell_from_;                                // per slice: a whole dwell from its start
   std::array<std::vector<double>, kRateLines> alpha_prefix_;      // the same per line
   std::vector<double> times_, costs_, stop_, ends_;               // scratch of estimate()
   std::vector<double> rest_time_;                    // per cell: T from rest
-  std::vector<std::size_t> lag_of_;                  // per cell: slices of rest_time_
   std::vector<double> rest_env_;                     // progress envelope from rest, per slice
-  // cost_[slice * stretch_cells_ + i]: a stretch from rest starting at the
-  // slice, i cells, the last of the plan; mid_cost_: one a dwell follows.
+  // cost_[row * stretch_cells_ + i]: a stretch from rest starting at the
+  // row's time, i cells, the last of the plan; mid_cost_: one a dwell follows.
   std::vector<double> cost_, mid_cost_;
-  // best_[j][row * progress_cells_ + r]: at least j dwell-and-stretch pairs
-  // from the row's slice, covering r cells (see the constructor).
+  // best_[j - 1][row * progress_cells_ + r]: a stretch from rest moving from
+  // the row's time or later, then at least j - 1 more dwell-and-stretch
+  // pairs (at least one while progress is left), covering r cells in all
+  // (see fill_table()); j above layers_ reads layer layers_.
   std::vector<std::vector<double>> best_;
   // [TrajectoryCost] the stretches' own costs along the lattice's speed
   // profiles; the larger of it and the lines counts.

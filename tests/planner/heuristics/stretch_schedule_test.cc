@@ -4,6 +4,12 @@
 // by Optimality.AdmissibleHeuristicsNeverOverestimate.)
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <fstream>
+#include <optional>
+#include <string>
+#include <vector>
+
 #include "planner/heuristics/heuristic.h"
 #include "planner/search/search.h"
 #include "planner/search/successors.h"
@@ -19,8 +25,12 @@ struct Checked {
   double last_gap = 0.0;  // cost still to pay minus the estimate, at the last state before the goal
 };
 
-// Plans the problem, then replays the plan step by step and compares the
-// heuristic with the exact cost still to pay at every state on the way.
+// Replays `plan` step by step and compares the heuristic with the exact
+// cost still to pay (to the plan's end) at every state on the way.
+Checked check_along(const core::Task& task, core::Simulator& sim, Heuristic& heuristic,
+                    const std::vector<PlanStep>& plan, double horizon);
+
+// Plans the problem, then checks along its plan.
 Checked check_along_the_plan(const std::string& problem) {
   core::Task task = load_rover(problem);
   core::Simulator sim(task);
@@ -30,25 +40,54 @@ Checked check_along_the_plan(const std::string& problem) {
   auto h = make_heuristic("progress", task, facts, HeuristicOptions{1.0, so.horizon, true});
   SearchResult r = search(task, sim, facts, *h, so);
   EXPECT_EQ(r.status, SearchStatus::SOLVED);
+  Checked out = check_along(task, sim, *h, r.plan, so.horizon);
+  EXPECT_NEAR(out.cost, r.cost, 1e-6);
+  return out;
+}
+
+// Checks along a plan file of the project (`t: (action)` lines, written by
+// the planner at dt = 1 s: each step applies at the decision instant t is
+// an epsilon after).
+Checked check_along_the_file(const std::string& problem, const std::string& plan_file) {
+  core::Task task = load_rover(problem);
+  core::Simulator sim(task);
+  const double horizon = 3600;
+  const TaskFacts facts = analyse_task(task, {horizon, true});
+  auto h = make_heuristic("progress", task, facts, HeuristicOptions{1.0, horizon, true});
+  std::ifstream in(std::string(PDDL_SOURCE_DIR) + "/problems/" + plan_file);
+  EXPECT_TRUE(in) << plan_file;
+  std::vector<PlanStep> plan;
+  for (std::string line; std::getline(in, line);) {
+    const auto colon = line.find(':'), open = line.find('('), close = line.find(')');
+    if (line.empty() || line[0] == ';' || colon == std::string::npos || open == std::string::npos) continue;
+    PlanStep step;
+    step.time = std::floor(std::stod(line.substr(0, colon)) + 1e-6);
+    step.snap = core::Snap::action(core::ActionId(static_cast<std::int32_t>(
+        action_index(task, line.substr(open + 1, close - open - 1)))));
+    plan.push_back(step);
+  }
+  EXPECT_FALSE(plan.empty()) << plan_file;
+  return check_along(task, sim, *h, plan, horizon);
+}
+
+Checked check_along(const core::Task& task, core::Simulator& sim, Heuristic& heuristic,
+                    const std::vector<PlanStep>& plan, double horizon) {
   Checked out;
-  out.cost = r.cost;
-  SuccessorGenerator gen(task, sim, 1.0, so.horizon);
+  SuccessorGenerator gen(task, sim, 1.0, horizon);
   PruneCounter prunes;
+  // The plan's cost first: the replay to its end.
+  std::vector<core::State> states;
   core::State s = sim.initial_state();
   EXPECT_TRUE(sim.start(s).ok());
-  out.h0 = h->estimate(s);
   std::size_t step = 0;
   while (true) {
-    const double to_go = r.cost - sim.metric_value(s);
-    EXPECT_LE(h->estimate(s), to_go + 1e-6) << problem << " at t=" << s.time;
-    if (to_go > 1e-9) out.last_gap = to_go - h->estimate(s);
-    ++out.states;
-    const bool act = step < r.plan.size() && std::abs(r.plan[step].time - s.time) < 1e-9;
-    if (!act && step >= r.plan.size()) break;
+    states.push_back(s);
+    const bool act = step < plan.size() && std::abs(plan[step].time - s.time) < 1e-9;
+    if (!act && step >= plan.size()) break;
     std::optional<core::State> next;
     gen.generate(s, prunes, [&](const Label& l, const core::State& n) {
       if (next) return;
-      if (act ? l.kind == Label::Kind::SNAP && l.snap == r.plan[step].snap : l.kind == Label::Kind::WAIT) next = n;
+      if (act ? l.kind == Label::Kind::SNAP && l.snap == plan[step].snap : l.kind == Label::Kind::WAIT) next = n;
     });
     if (!next) {
       ADD_FAILURE() << "the plan does not replay at t=" << s.time;
@@ -56,6 +95,14 @@ Checked check_along_the_plan(const std::string& problem) {
     }
     if (act) ++step;
     s = *next;
+  }
+  out.cost = sim.metric_value(states.back()) - sim.metric_value(states.front());
+  out.h0 = heuristic.estimate(states.front());
+  for (const core::State& at : states) {
+    const double to_go = sim.metric_value(states.back()) - sim.metric_value(at);
+    EXPECT_LE(heuristic.estimate(at), to_go + 1e-6) << " at t=" << at.time;
+    if (to_go > 1e-9) out.last_gap = to_go - heuristic.estimate(at);
+    ++out.states;
   }
   return out;
 }
@@ -79,6 +126,17 @@ TEST(StretchSchedule, NeverExceedsTheCostToGoAlongTheOptimalRoverPlans) {
 TEST(StretchSchedule, TheLastStretchTravelsItsStopAndLastsToADecisionInstant) {
   Checked base = check_along_the_plan("rover-problem.pddl");
   EXPECT_LT(base.last_gap, 5.0);
+}
+
+// [RestStartsOnAnInstant] On the optimal 5 m plan (three coolings) the
+// bound at the start is 1297.4 of 1371.3 (1291.4 when a dwell was followed
+// by a stretch from the dwell's end, rounded down to a slice): every later
+// stretch moves from a decision instant only.
+TEST(StretchSchedule, AStretchFromRestStartsOnADecisionInstant) {
+  Checked five = check_along_the_file("rover-5m.pddl", "rover-5m.optimal.plan");
+  EXPECT_NEAR(five.cost, 1371.3272887745027, 1e-6);  // problems/known-answers.tsv
+  EXPECT_GT(five.states, 80);
+  EXPECT_GT(five.h0, 1295.0);
 }
 
 }  // namespace
