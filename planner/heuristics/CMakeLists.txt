@@ -5,6 +5,7 @@ add_library(pddl_planner_heuristics
   heuristic.cc
   progress_bound.cc
   stretch_cost.cc
+  stretch_cost_threshold.cc
   stretch_schedule.cc
   kinematic_bound.cc
   time_relaxation.cc

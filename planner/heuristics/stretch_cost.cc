@@ -57,6 +57,81 @@ double least_companion(const core::Condition& cond, core::NumVarId y, std::size_
   return k;
 }
 
+// [BrakesAtTheThreshold] Does braking start the moment y reaches K while
+// the stretch moves by commands? Every effect that adds a braking mode is
+// an event's, unconditional, whose precondition is a conjunction of atoms R
+// and comparisons that bound y below by K; every command (an action
+// changing a) needs every atom of R; and every effect that deletes one of R
+// enters braking or the dwell, or needs v <= 0 (the stretch is over). A
+// stretch moves only once a command has applied, so R holds from then until
+// braking, and the event fires as soon as y >= K. The braking is exactly
+// known (jerk_exact).
+bool brakes_at_threshold(const core::Task& task, const KinematicChain& chain, const DwellLandmark& lm, double k) {
+  if (!chain.jerk_exact) return false;
+  const std::size_t n = task.numvar_names.size();
+  auto brakes = [&](const core::EffectSet& e) {
+    return std::any_of(chain.jerk_modes.begin(), chain.jerk_modes.end(), [&](core::AtomId m) { return contains(e.adds, m); });
+  };
+  for (const auto& a : task.actions)
+    for (const auto& e : a.effects)
+      if (brakes(e)) return false;
+  for (const auto& d : task.durative_actions) {
+    for (const auto& e : d.start_effects) if (brakes(e)) return false;
+    for (const auto& e : d.end_effects) if (brakes(e)) return false;
+  }
+  for (const auto& t : task.timed_effects) if (brakes(t.effect)) return false;
+  std::vector<core::AtomId> needed;  // R
+  bool any = false;
+  for (const auto& ev : task.events) {
+    for (const auto& e : ev.effects) {
+      if (!brakes(e)) continue;
+      if (e.condition.kind != core::Condition::Kind::TRUE) return false;
+      const core::Condition& pre = ev.precondition;
+      const std::vector<core::Condition> single{pre};
+      const std::vector<core::Condition>& parts = pre.kind == core::Condition::Kind::AND ? pre.kids : single;
+      for (const core::Condition& c : parts) {
+        if (c.kind == core::Condition::Kind::ATOM) {
+          needed.push_back(c.atom);
+        } else if (c.kind == core::Condition::Kind::COMPARE) {
+          const auto b = bound_on(c.comparison, lm.companion.value(), n);
+          if (!b || !b->lower || b->root > k + 1e-9) return false;
+        } else {
+          return false;
+        }
+      }
+      any = true;
+    }
+  }
+  if (!any) return false;
+  bool commands = false;
+  for (const auto& a : task.actions) {
+    if (!std::any_of(a.effects.begin(), a.effects.end(), [&](const core::EffectSet& e) { return effect_on(e, chain.accel); }))
+      continue;
+    commands = true;
+    const std::vector<core::AtomId> req = required_atoms(a.precondition);
+    for (core::AtomId r : needed)
+      if (!contains(req, r)) return false;
+  }
+  if (!commands) return false;
+  for (const Block& b : all_blocks(task)) {
+    const bool deletes = std::any_of(needed.begin(), needed.end(), [&](core::AtomId r) { return contains(b.effect->dels, r); });
+    if (!deletes || brakes(*b.effect) || contains(b.effect->adds, lm.dwell_mode)) continue;
+    bool stopped = false;  // needs v <= 0
+    if (b.pre)
+      for (const core::Comparison* cmp : top_level_comparisons(*b.pre)) {
+        double slope = 0, c0 = 0;
+        if (cmp->op == core::CmpOp::EQ && affine_in(*cmp, chain.speed.value(), n, slope, c0)) {
+          stopped = stopped || -c0 / slope <= 0.0;  // v = root
+          continue;
+        }
+        const auto bound = bound_on(*cmp, chain.speed.value(), n);
+        stopped = stopped || (bound && !bound->lower && bound->root <= 0.0);
+      }
+    if (!stopped) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 BrakingEntry read_braking_entry(const core::Task& task, const KinematicChain& chain, const DwellLandmark& lm) {
@@ -92,6 +167,7 @@ BrakingEntry read_braking_entry(const core::Task& task, const KinematicChain& ch
   out.threshold = threshold;
   out.after_reset = after;
   out.dwell_after_braking = enters_dwell && only_braking;
+  out.at_threshold = brakes_at_threshold(task, chain, lm, threshold);
   return out;
 }
 
@@ -150,7 +226,18 @@ StretchCost::StretchCost(const KinematicBound& kinematics, double width, const s
     for (std::size_t k = 0; k < slices_; ++k)
       for (std::size_t g = 0; g < grid_; ++g)
         brake_[k * grid_ + g] = braking_cost(static_cast<double>(k) * width_, static_cast<double>(g) * delta_, 0.0);
+    // The least over later slices and faster speeds: B is read as a bound
+    // on braking from any speed at or above the grid's, at or after the
+    // slice's start (the sub-steps scale with the braking's length, so the
+    // sums alone need not be monotone).
+    for (std::size_t k = slices_; k-- > 0;)
+      for (std::size_t g = grid_; g-- > 0;) {
+        double& b = brake_[k * grid_ + g];
+        if (g + 1 < grid_) b = std::min(b, brake_[k * grid_ + g + 1]);
+        if (k + 1 < slices_) b = std::min(b, brake_[(k + 1) * grid_ + g]);
+      }
   }
+  plan_threshold();
   backward();
   usable_ = true;
 }
@@ -189,15 +276,12 @@ double StretchCost::braking_cost(double t, double v, double a) const {
   return sum * (1.0 - 1e-9);
 }
 
-namespace {
-// x rounded down to a float, so that a stored bound stays a bound.
-float down(double x) {
+float round_down_to_float(double x) {
   if (!(x < kInf)) return std::numeric_limits<float>::infinity();
   float f = static_cast<float>(x);
   if (static_cast<double>(f) > x) f = std::nextafter(f, -std::numeric_limits<float>::infinity());
   return f;
 }
-}  // namespace
 
 void StretchCost::backward() {
   const std::size_t L = units_ + 1;
@@ -216,7 +300,12 @@ void StretchCost::backward() {
         const std::size_t at = row(q, vi, ai);
         for (std::size_t k = 0; k < kTables; ++k)
           if (!w_[k].empty())
-            for (std::size_t l = 0; l < L; ++l) w_[k][at + l] = down(scratch_[k][l]);
+            for (std::size_t l = 0; l < L; ++l) w_[k][at + l] = round_down_to_float(scratch_[k][l]);
+        if (levels_.empty()) continue;
+        crossings(q, vi, ai, -1, 1);
+        const std::size_t from = cross_row(q, vi, ai);
+        for (std::size_t k = 0; k < levels_.size(); ++k)
+          for (std::size_t m = 0; m <= to_k_; ++m) cross_[k][from + m] = round_down_to_float(cross_scratch_[k][m]);
       }
     }
   }
@@ -325,8 +414,13 @@ void StretchCost::table(std::size_t q, int vi, int ai, bool command, double need
       for (std::size_t k = 0; k < kTables; ++k)
         if (!w_[k].empty()) scratch_[k].assign(w_[k].begin() + static_cast<std::ptrdiff_t>(at),
                                                w_[k].begin() + static_cast<std::ptrdiff_t>(at + units_ + 1));
+      const std::size_t from = cross_row(q, vi, ai);
+      for (std::size_t k = 0; k < levels_.size(); ++k)
+        cross_scratch_[k].assign(cross_[k].begin() + static_cast<std::ptrdiff_t>(from),
+                                 cross_[k].begin() + static_cast<std::ptrdiff_t>(from + to_k_ + 1));
     } else {
       row_at(q, vi, ai, 0, 0);  // no command before the next instant: a stays
+      if (!levels_.empty()) crossings(q, vi, ai, 0, 0);
     }
     rows_key_ = key;
   }
@@ -335,10 +429,15 @@ void StretchCost::table(std::size_t q, int vi, int ai, bool command, double need
   // into, nothing but braking.
   const bool must_brake = next == After::kDwell && braking_entry_.known && braking_entry_.dwell_after_braking;
   const std::vector<double>* halting = next == After::kGoal ? &scratch_[kInstant] : must_brake ? nullptr : &scratch_[kHalt];
+  // [BrakesAtTheThreshold] braking from exactly `need` on, m to m + 1 units.
+  const bool at_k = !levels_.empty() && need > 0;
+  const std::size_t m = at_k ? static_cast<std::size_t>(std::floor(need / unit_ + kEps)) : 0;
   for (std::size_t j = 0; j < cells_; ++j) {
     // Covering j cells covers at least l units (rounded down).
     const std::size_t l = std::min(units_, static_cast<std::size_t>(std::floor(static_cast<double>(j) * cell_ / unit_ + kEps)));
+    // Both bound the same braking stretches: the larger counts.
     double w = scratch_[kFree][std::max(l, from)];
+    if (at_k && m <= to_k_) w = std::max(w, braking_at_threshold(j, need, m));
     if (halting) w = std::min(w, (*halting)[l]);
     out[j] = w;
   }

@@ -42,6 +42,15 @@
 // Wf(max(l, need)) when only a braking mode leads into the dwell (the
 // rover's arrest needs braking; Wh is then not kept).
 //
+// [BrakesAtTheThreshold] Where braking starts the moment y reaches K (the
+// rover's max-distance is an event), a stretch that brakes covers exactly
+// the distance r still to go to K by commands, then the braking from the
+// speed u it has there: r + braking_distance(u). A second program, per
+// instant, lattice point and r (in units, closed cells [m, m + 1]), gives
+// the least cost of reaching K by commands (halts allowed) and braking from
+// there, with u at least each of a few levels; covering l then needs
+// braking_distance(u) >= l - r. Wf's switch at any moment is not needed.
+//
 // Decoupling: the parts after a stretch start no earlier than its least
 // time (stretch_schedule.h); this bound is for the stretch's own cost. Both
 // are lower bounds of the same plan, so their sum is one.
@@ -70,6 +79,11 @@ struct BrakingEntry {
   double threshold = 0.0;     // K
   double after_reset = 0.0;   // the largest value a reset gives y
   bool dwell_after_braking = false;  // only a braking mode leads into the dwell
+  // [BrakesAtTheThreshold] braking starts the moment y reaches K while the
+  // stretch moves by commands: every effect that adds a braking mode is an
+  // event needing only y >= K and atoms every command needs, and only
+  // entering braking, the dwell or the goal's achiever deletes those atoms.
+  bool at_threshold = false;
 };
 
 // Reads it off the task for the chain's braking modes and the landmark's
@@ -120,6 +134,16 @@ class StretchCost {
   std::size_t row(std::size_t q, int vi, int ai) const {
     return ((q * vs_ + static_cast<std::size_t>(vi)) * as_ + static_cast<std::size_t>(ai - a_bottom_)) * (units_ + 1);
   }
+  // [BrakesAtTheThreshold] (stretch_cost_threshold.cc)
+  std::size_t cross_row(std::size_t q, int vi, int ai) const {
+    return ((q * vs_ + static_cast<std::size_t>(vi)) * as_ + static_cast<std::size_t>(ai - a_bottom_)) * (to_k_ + 1);
+  }
+  void plan_threshold();  // the levels and to_k_, or none
+  // Per level, the row for (q, v, a) into cross_scratch_, from instant q + 1.
+  void crossings(std::size_t q, int vi, int ai, int lowest, int highest);
+  // Least braking stretch covering cell j, `need` to go to K, from the row
+  // in cross_scratch_; +inf where none.
+  double braking_at_threshold(std::size_t j, double need, std::size_t m) const;
   // `command`: one may still be given at instant q.
   void table(std::size_t q, int vi, int ai, bool command, double need, After next, std::vector<double>& out);
 
@@ -146,6 +170,15 @@ class StretchCost {
   std::vector<double> ends_;
   std::uint64_t rows_key_ = ~std::uint64_t{0};  // the (q, v, a, command) scratch_ holds, for table()
   BrakingEntry braking_entry_;
+  // [BrakesAtTheThreshold] cross_[k][cross_row(q, v, a) + m]: reaching K,
+  // m to m + 1 units away, at a speed of at least levels_[k], then braking.
+  std::vector<double> levels_;
+  std::size_t to_k_ = 0;  // the largest m
+  std::vector<std::vector<float>> cross_;
+  std::vector<std::vector<double>> cross_scratch_;
 };
+
+// x rounded down to a float, so that a stored bound stays a bound.
+float round_down_to_float(double x);
 
 }  // namespace pddl::planner

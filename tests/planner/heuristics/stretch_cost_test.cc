@@ -255,6 +255,106 @@ TEST(StretchCost, TheBrakingEntryIsReadOffTheTask) {
                                           "  (:event cooled"));
   EXPECT_TRUE(halted.known);
   EXPECT_FALSE(halted.dwell_after_braking);
+
+  // [BrakesAtTheThreshold] max-distance and overheat are events needing
+  // only the mode every command needs and s >= K.
+  EXPECT_TRUE(b.at_threshold);
+  EXPECT_TRUE(cart.at_threshold);
+  // An overheat that also needs `ready` may wait for the next token.
+  BrakingEntry waits = cart_entry(edited(kCartTemplate, "(and (moving) (>= (s) 3))", "(and (moving) (ready) (>= (s) 3))"));
+  EXPECT_TRUE(waits.known);
+  EXPECT_FALSE(waits.at_threshold);
+  // A stop that leaves `moving` while still rolling: the mode may be gone at K.
+  BrakingEntry coast = cart_entry(edited(kCartTemplate, "(:action finish",
+                                         "(:action coast :parameters () :precondition (moving)\n"
+                                         "    :effect (and (not (moving)) (parked)))\n"
+                                         "  (:action finish"));
+  EXPECT_FALSE(coast.at_threshold);
+}
+
+// [BrakesAtTheThreshold] Every command sequence from rest that brakes the
+// moment it has covered K (here 20 cm, so that 10 s of commands reach it
+// every way) costs no less than its table, and the full stretch of the
+// rover's plan (to 130 cm at 9 cm/s, then braking) is costed within 3% of
+// its exact cost, against 4% below it when braking may start anywhere.
+TEST(StretchCost, AStretchThatBrakesAtTheThresholdCostsNoLessThanItsTable) {
+  RoverTables s;
+  BrakingEntry at = RoverTables::entry(20.0, true);
+  at.at_threshold = true;
+  StretchCost table{s.kin, 0.25, rover_hulls(), rover_accel_hulls(), RoverTables::kCell, RoverTables::kCells, at};
+  ASSERT_TRUE(table.usable());
+  for (double t0 : {0.0, 26.0}) {
+    std::vector<double> w;
+    table.from_rest(t0, After::kDwell, w);
+    int runs = 0;
+    // Depth-first over one command a second; the motion integrated in
+    // small steps, braking from the speed at the step where d reaches K.
+    std::function<void(double, double, double, double, double, int)> go = [&](double v, double a, double d, double t,
+                                                                             double cost, int depth) {
+      if (depth == 0) return;
+      for (double step : {-1.5, 0.0, 1.5}) {
+        const double na = a + step;
+        if (na > 4.5 + 1e-9 || na < -4.5 - 1e-9) continue;
+        double vv = v, dd = d, c = cost;
+        const int n = 200;
+        const double h = 1.0 / n;
+        bool over = false, halted = false;
+        for (int i = 0; i < n && !over && !halted; ++i) {
+          const double nv = vv + na * h;
+          if (nv > 10.0) { over = true; break; }
+          if (nv <= 0 && na < 0) {  // a halt
+            halted = true;
+            break;
+          }
+          const double nd = dd + vv * h + 0.5 * na * h * h;
+          if (nd >= 20.0) {  // K reached within this step: brake from here
+            const double u = std::max(0.0, vv + na * h * (20.0 - dd) / std::max(nd - dd, 1e-12));
+            const double tk = t + i * h;
+            c += integrate([&](double x) { return vv + na * x; }, [&](double) { return na; }, tk, h * (20.0 - dd) / std::max(nd - dd, 1e-12));
+            const double stop = std::sqrt(2.0 * u / 1.5);
+            c += integrate([&](double x) { return u - 0.75 * x * x; }, [&](double x) { return -1.5 * x; }, tk, stop);
+            const double length = 20.0 + braking_distance(u, 1.5);
+            ++runs;
+            EXPECT_LE(w[cell_of(length)], c + 1e-6) << t0 << " s, " << length << " cm";
+            over = true;
+            break;
+          }
+          c += integrate([&](double x) { return vv + na * x; }, [&](double) { return na; }, t + i * h, h);
+          vv = nv;
+          dd = nd;
+        }
+        if (over) continue;
+        if (halted) continue;  // a stretch that halts short of K goes on from rest: not enumerated
+        go(vv, na, dd, t + 1.0, c, depth - 1);
+      }
+    };
+    go(0.0, 0.0, 0.0, t0, 0.0, 10);
+    EXPECT_GT(runs, 1000) << t0;
+  }
+  // The plan's full stretch: a = 1.5, 3, 3, 1.5 for a second each, then 9
+  // cm/s to 130 cm, then braking (150.78 cm).
+  BrakingEntry full = RoverTables::entry(130.0, true), anywhere = full;
+  full.at_threshold = true;
+  StretchCost with{s.kin, 0.25, rover_hulls(), rover_accel_hulls(), RoverTables::kCell, RoverTables::kCells, full};
+  StretchCost without{s.kin, 0.25, rover_hulls(), rover_accel_hulls(), RoverTables::kCell, RoverTables::kCells, anywhere};
+  double cost = 0.0, v = 0.0, d = 0.0, t = 0.0;
+  for (double a : {1.5, 3.0, 3.0, 1.5}) {
+    const double v0 = v;
+    cost += integrate([&](double x) { return v0 + a * x; }, [&](double) { return a; }, t, 1.0);
+    d += v0 + 0.5 * a;
+    v += a;
+    t += 1.0;
+  }
+  const double cruise = (130.0 - d) / 9.0;
+  cost += integrate([](double) { return 9.0; }, [](double) { return 0.0; }, t, cruise);
+  cost += integrate([](double x) { return 9.0 - 0.75 * x * x; }, [](double x) { return -1.5 * x; }, t + cruise, std::sqrt(12.0));
+  std::vector<double> tight, loose;
+  with.from_rest(0.0, After::kDwell, tight);
+  without.from_rest(0.0, After::kDwell, loose);
+  const std::size_t j = cell_of(130.0 + braking_distance(9.0, 1.5));
+  EXPECT_LE(tight[j], cost + 1e-6);
+  EXPECT_GT(tight[j], 0.97 * cost);
+  EXPECT_LT(loose[j], 0.97 * cost);
 }
 
 }  // namespace
