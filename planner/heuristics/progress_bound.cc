@@ -16,7 +16,13 @@ using core::Op;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr int kPieces = 512;
-constexpr int kAccelPieces = 128;  // per lattice acceleration (the trajectory cost's speed grid)
+// Pieces per lattice acceleration (the trajectory cost's speed grid): 128,
+// and up to 4 times as many on journeys of many stretches, where the hull's
+// error is paid once a stretch and the finer tables' cost (seconds) is small
+// against the search's; on the short ones they cost more than they save.
+constexpr int kAccelPieces = 128;
+constexpr int kMostAccelPieces = 512;
+int accel_pieces(int stretches) { return std::clamp(kAccelPieces * (stretches / 2), kAccelPieces, kMostAccelPieces); }
 
 constexpr double kSlice = 0.25;      // seconds per time slice
 constexpr std::size_t kMaxSlices = 4096;
@@ -75,6 +81,9 @@ double ProgressBound::in_order(std::size_t ci, std::size_t g, std::size_t k, con
     SliceRates rates;
     rates.width = prof.width > 0 ? prof.width : prof.slices.front().t1 - prof.slices.front().t0;
     const std::size_t mode = ach.dwell_mode;
+    const double most = ach.kinematic_progress;
+    const int pairs = static_cast<int>(std::ceil(most / lm->gain));
+    const int pieces = accel_pieces(pairs);
     for (const Slice& sl : prof.slices) {
       rates.kappa.push_back(std::isfinite(sl.kappa) ? sl.kappa : 0.0);
       rates.dwell.push_back(std::isfinite(sl.mode_rate[mode]) ? sl.mode_rate[mode] : 0.0);
@@ -87,11 +96,9 @@ double ProgressBound::in_order(std::size_t ci, std::size_t g, std::size_t k, con
       // closely where the acceleration is known exactly.
       std::vector<RateHull> per_accel;
       for (double a : kin->lattice_accels())
-        per_accel.push_back(hull_with(fluents()[ci], g, sl, kin->chain().accel, a));
+        per_accel.push_back(hull_with(fluents()[ci], g, sl, kin->chain().accel, a, pieces));
       rates.accel_hulls.push_back(std::move(per_accel));
     }
-    const double most = ach.kinematic_progress;
-    const int pairs = static_cast<int>(std::ceil(most / lm->gain));
     schedule.emplace(std::move(rates), *kin, lm->gain, lm->per_reset(), most, pairs,
                      read_braking_entry(task_, kin->chain(), *lm));
   }
@@ -302,7 +309,7 @@ ProgressBound::Slice ProgressBound::slice(const ProgressFluent& c, std::size_t g
 }
 
 RateHull ProgressBound::hull_with(const ProgressFluent& c, std::size_t goal, const Slice& sl, core::NumVarId fixed,
-                                  double value) {
+                                  double value, int pieces) {
   slice_box(goal, sl.t0, sl.t1);
   box_[fixed.index()] = Interval::point(value);
   std::vector<core::AtomId> members;
@@ -312,7 +319,7 @@ RateHull ProgressBound::hull_with(const ProgressFluent& c, std::size_t goal, con
   } else {
     members.push_back(core::AtomId());
   }
-  Slice out = box_rates(c, members, kAccelPieces);
+  Slice out = box_rates(c, members, pieces);
   // The floor: the least rate of any mode, at any value of the fluent.
   out.mode_rate.assign(1, *std::min_element(sl.mode_rate.begin(), sl.mode_rate.end()));
   rate_lines(out);

@@ -92,7 +92,8 @@ class ProgressBound {
   // The hull of slice `sl` with fluent `fixed` held at `value` (per command
   // lattice acceleration, stretch_cost.h): only the modes where x progressed
   // in `sl` are evaluated again; the floor stays sl's.
-  RateHull hull_with(const ProgressFluent& c, std::size_t goal, const Slice& sl, core::NumVarId fixed, double value);
+  RateHull hull_with(const ProgressFluent& c, std::size_t goal, const Slice& sl, core::NumVarId fixed, double value,
+                     int pieces);
   void slice_box(std::size_t goal, double t0, double t1);
   void piece_rates(const ProgressFluent& c, const IntervalContext& ctx, const std::vector<core::AtomId>& members,
                    Slice& out, int pieces);
