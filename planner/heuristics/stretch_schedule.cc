@@ -17,11 +17,13 @@ constexpr std::size_t kWantCells = 64;
 constexpr std::size_t kCurrentStep = 1;  // cells between the current stretch's candidates
 // The pairs table holds layers x rows x progress cells doubles and takes
 // about as many times the cells of a stretch steps to fill. Both are
-// bounded (the 50 m rover: 1,500 instants, 5,000 cm): finer cells first,
+// bounded (the 50 m rover: 1,501 instants, 5,000 cm): finer cells first,
 // then more layers ("at least j pairs" beyond the progress' own count
 // only matter where the cells' rounding would let a plan reset less).
 constexpr double kTableBudget = 1 << 26;  // doubles (512 MB)
-constexpr double kFillBudget = 2e9;       // inner steps of fill_table()
+// Inner steps of fill_table(): contiguous passes of a min and an add (the
+// 50 m rover: 256 cells a stretch, 2 layers, about 6.4 * 10^9 in 10 s).
+constexpr double kFillBudget = 8e9;
 // Instants of the lattice as the table's rows, up to this many.
 constexpr std::size_t kMaxInstantRows = 1 << 14;
 // A located event may leave a time a hair past the instant a bound says.
@@ -117,8 +119,11 @@ void StretchSchedule::fill_table() {
   // they cost no less than nothing (estimate() gives up otherwise).
   table_known_ = row_step_ > 0.0 && (instant_rows_ ? dwell_ > kInstantSlack * row_step_ : dwell_ >= row_step_ * (1.0 - 1e-9));
   if (!table_known_) return;
-  std::vector<double> head(C), last_dwell(C);
+  std::vector<double> head(C);
   std::vector<std::size_t> next(C);
+  // Per layer and row: its last finite entry + 1 (+inf beyond), bounding
+  // the passes that read it.
+  std::vector<std::vector<std::size_t>> reach(layers_, std::vector<std::size_t>(rows_ + 1, 0));
   for (std::size_t row = rows_; row-- > 0;) {
     const double t = row_time(row);
     const double* mid = &mid_cost_[row * C];
@@ -131,23 +136,29 @@ void StretchSchedule::fill_table() {
     for (std::size_t j = layers_; j >= 1; --j) {
       double* out = &best_[j - 1][row * P];
       const double* lastc = j == 1 ? &cost_[row * C] : mid;
-      const std::vector<double>& rest = best_[std::max<std::size_t>(j - 1, 1) - 1];
-      for (std::size_t r = 0; r < P; ++r) {
-        double least = kInf;
-        const std::size_t top = std::min(r, C);
-        for (std::size_t i = 0; i < top; ++i) {
-          if (!std::isfinite(head[i]) || next[i] >= rows_) break;  // longer stretches only end later
-          least = std::min(least, head[i] + rest[next[i] * P + (r - i - 1)]);
-        }
-        if (r < C && std::isfinite(lastc[r])) least = std::min(least, lastc[r] + later(j - 1, t + rest_time_[r], 0));
-        out[r] = least;
-        // Covering more costs no less (monotone_): the rest of the row stays +inf.
-        if (!std::isfinite(least) && monotone_ && r > 0) break;
+      const std::size_t rest_layer = std::max<std::size_t>(j - 1, 1) - 1;
+      const std::vector<double>& rest = best_[rest_layer];
+      // A stretch of [i, i + 1) cells, then the rest from its next row:
+      // for each i, one contiguous pass over r (the loops interchanged,
+      // so that the pass reads and writes in order).
+      for (std::size_t i = 0; i < C; ++i) {
+        if (!std::isfinite(head[i]) || next[i] >= rows_) break;  // longer stretches only end later
+        const double* from = &rest[next[i] * P];
+        const std::size_t span = reach[rest_layer][next[i]];
+        const std::size_t top = std::min(P, i + 1 + span);
+        const double hi = head[i];
+        for (std::size_t r = i + 1; r < top; ++r) out[r] = std::min(out[r], hi + from[r - i - 1]);
       }
+      // Or all of it in this stretch.
+      for (std::size_t r = 0; r < std::min(C, P); ++r)
+        if (std::isfinite(lastc[r])) out[r] = std::min(out[r], lastc[r] + later(j - 1, t + rest_time_[r], 0));
       if (row + 1 < rows_) {
         const double* after = &best_[j - 1][(row + 1) * P];
         for (std::size_t r = 0; r < P; ++r) out[r] = std::min(out[r], after[r]);
       }
+      std::size_t top = P;
+      while (top > 0 && !std::isfinite(out[top - 1])) --top;
+      reach[j - 1][row] = top;
     }
   }
 }
