@@ -14,8 +14,8 @@ namespace pddl::planner {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kEps = 1e-9;
-constexpr int kSub = 8;                 // sub-steps per interval (and braking switch samples)
-constexpr int kBrakeSub = 32;           // sub-steps of a braking phase
+constexpr int kSub = 32;                 // sub-steps per interval (and braking switch samples)
+constexpr int kBrakeSub = 256;           // sub-steps of a braking phase
 constexpr std::size_t kGrid = 128;      // speeds of Hs per slice
 // Entries of each table W (floats): 2^26, 256 MB each (the 100 m rover
 // needs 35 M).

@@ -15,7 +15,7 @@ namespace pddl::planner {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kEps = 1e-9;
-constexpr int kSub = 8;  // sub-steps per interval, as the other program's
+constexpr int kSub = 32;  // sub-steps per interval, as the other program's
 // The tables' entries (floats) together: 2^26, 256 MB (the 50 m rover, four
 // levels, needs 59 M).
 constexpr double kMaxEntries = static_cast<double>(1 << 26);
