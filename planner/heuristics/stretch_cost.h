@@ -91,6 +91,9 @@ struct BrakingEntry {
 // (K the least such over them), and y changes discretely only by resets to
 // constants; whether only effects that need a braking mode enter the dwell.
 BrakingEntry read_braking_entry(const core::Task& task, const KinematicChain& chain, const DwellLandmark& landmark);
+// [BrakesAtTheThreshold] the at_threshold fact for threshold k
+// (stretch_cost_threshold.cc).
+bool brakes_at_threshold(const core::Task& task, const KinematicChain& chain, const DwellLandmark& landmark, double k);
 
 // What follows a stretch: the goal's achiever (an action, so at a decision
 // instant: a halt between two waits at rest for the next), or a dwell.

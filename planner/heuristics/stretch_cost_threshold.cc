@@ -1,14 +1,18 @@
 // [BrakesAtTheThreshold] (stretch_cost.h): where braking starts the moment
 // the companion y reaches K, a stretch that brakes is a run by commands
 // (halts allowed) to exactly K, then the braking from the speed it has
-// there. This program costs those runs; StretchCost::table() uses it in
-// place of Wf, whose switch may come at any moment.
+// there. This program costs those runs; StretchCost::table() takes the
+// larger of it and Wf, whose switch may come at any moment.
+#include "planner/heuristics/stretch_cost.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
 
-#include "planner/heuristics/stretch_cost.h"
+#include "planner/analysis/affine.h"
+#include "planner/analysis/effect_blocks.h"
+#include "planner/analysis/mutex_groups.h"
 
 namespace pddl::planner {
 
@@ -25,10 +29,85 @@ constexpr double kMaxEntries = static_cast<double>(1 << 26);
 constexpr std::array<double, 5> kLevelOrder{0.0, 0.95, 0.9, 0.75, 0.5};
 }  // namespace
 
+// [BrakesAtTheThreshold] Does braking start the moment y reaches K while
+// the stretch moves by commands? Every effect that adds a braking mode is
+// an event's, unconditional, whose precondition is a conjunction of atoms R
+// and comparisons that bound y below by K; every command (an action
+// changing a) needs every atom of R; and every effect that deletes one of R
+// enters braking or the dwell, or needs v <= 0 (the stretch is over). A
+// stretch moves only once a command has applied, so R holds from then until
+// braking, and the event fires as soon as y >= K. The braking is exactly
+// known (jerk_exact).
+bool brakes_at_threshold(const core::Task& task, const KinematicChain& chain, const DwellLandmark& lm, double k) {
+  if (!chain.jerk_exact) return false;
+  const std::size_t n = task.numvar_names.size();
+  auto brakes = [&](const core::EffectSet& e) {
+    return std::any_of(chain.jerk_modes.begin(), chain.jerk_modes.end(), [&](core::AtomId m) { return contains(e.adds, m); });
+  };
+  for (const auto& a : task.actions)
+    for (const auto& e : a.effects)
+      if (brakes(e)) return false;
+  for (const auto& d : task.durative_actions) {
+    for (const auto& e : d.start_effects) if (brakes(e)) return false;
+    for (const auto& e : d.end_effects) if (brakes(e)) return false;
+  }
+  for (const auto& t : task.timed_effects) if (brakes(t.effect)) return false;
+  std::vector<core::AtomId> needed;  // R
+  bool any = false;
+  for (const auto& ev : task.events) {
+    for (const auto& e : ev.effects) {
+      if (!brakes(e)) continue;
+      if (e.condition.kind != core::Condition::Kind::TRUE) return false;
+      const core::Condition& pre = ev.precondition;
+      const std::vector<core::Condition> single{pre};
+      const std::vector<core::Condition>& parts = pre.kind == core::Condition::Kind::AND ? pre.kids : single;
+      for (const core::Condition& c : parts) {
+        if (c.kind == core::Condition::Kind::ATOM) {
+          needed.push_back(c.atom);
+        } else if (c.kind == core::Condition::Kind::COMPARE) {
+          const auto b = bound_on(c.comparison, lm.companion.value(), n);
+          if (!b || !b->lower || b->root > k + 1e-9) return false;
+        } else {
+          return false;
+        }
+      }
+      any = true;
+    }
+  }
+  if (!any) return false;
+  bool commands = false;
+  for (const auto& a : task.actions) {
+    if (!std::any_of(a.effects.begin(), a.effects.end(), [&](const core::EffectSet& e) { return effect_on(e, chain.accel); }))
+      continue;
+    commands = true;
+    const std::vector<core::AtomId> req = required_atoms(a.precondition);
+    for (core::AtomId r : needed)
+      if (!contains(req, r)) return false;
+  }
+  if (!commands) return false;
+  for (const Block& b : all_blocks(task)) {
+    const bool deletes = std::any_of(needed.begin(), needed.end(), [&](core::AtomId r) { return contains(b.effect->dels, r); });
+    if (!deletes || brakes(*b.effect) || contains(b.effect->adds, lm.dwell_mode)) continue;
+    bool stopped = false;  // needs v <= 0
+    if (b.pre)
+      for (const core::Comparison* cmp : top_level_comparisons(*b.pre)) {
+        double slope = 0, c0 = 0;
+        if (cmp->op == core::CmpOp::EQ && affine_in(*cmp, chain.speed.value(), n, slope, c0)) {
+          stopped = stopped || -c0 / slope <= 0.0;  // v = root
+          continue;
+        }
+        const auto bound = bound_on(*cmp, chain.speed.value(), n);
+        stopped = stopped || (bound && !bound->lower && bound->root <= 0.0);
+      }
+    if (!stopped) return false;
+  }
+  return true;
+}
+
 void StretchCost::plan_threshold() {
   levels_.clear();
   cross_.clear();
-  if (!braking_ || !braking_entry_.known || !braking_entry_.at_threshold || !brake_.size()) return;
+  if (!braking_ || !braking_entry_.known || !braking_entry_.at_threshold || brake_.empty()) return;
   const double need = braking_entry_.threshold - braking_entry_.after_reset;
   if (!(need > 0)) return;
   to_k_ = static_cast<std::size_t>(std::floor(need / unit_ + kEps)) + 1;
