@@ -14,8 +14,6 @@ namespace pddl::planner {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kEps = 1e-9;
-constexpr int kSub = 32;                 // sub-steps per interval (and braking switch samples)
-constexpr int kBrakeSub = 256;           // sub-steps of a braking phase
 constexpr std::size_t kGrid = 128;      // speeds of Hs per slice
 // Entries of each table W (floats): 2^26, 256 MB each (the 100 m rover
 // needs 35 M).
@@ -98,8 +96,11 @@ BrakingEntry read_braking_entry(const core::Task& task, const KinematicChain& ch
 
 StretchCost::StretchCost(const KinematicBound& kinematics, double width, const std::vector<RateHull>& hulls,
                          const std::vector<std::vector<RateHull>>& accel_hulls, double cell, std::size_t cells,
-                         const BrakingEntry& braking)
+                         const BrakingEntry& braking, int fineness)
     : kin_(kinematics), width_(width), cell_(cell), cells_(cells), braking_entry_(braking) {
+  fineness = std::clamp(fineness, 1, kMaxSub / 8);
+  sub_ = 8 * fineness;
+  brake_sub_ = 32 << (fineness - 1);
   const KinematicChain& chain = kin_.chain();
   dt_ = kin_.step();
   c_ = chain.step_up;
@@ -190,9 +191,9 @@ double StretchCost::braking_cost(double t, double v, double a) const {
   const double j = jerk_;
   const double stop = (a + std::sqrt(a * a + 2.0 * j * v)) / j;
   auto speed = [&](double u) { return std::max(0.0, v + a * u - 0.5 * j * u * u); };
-  const double h = stop / kBrakeSub;
+  const double h = stop / brake_sub_;
   double sum = 0.0;
-  for (int i = 0; i < kBrakeSub; ++i) {
+  for (int i = 0; i < brake_sub_; ++i) {
     // v(u) is concave: its least over a sub-step is at an end.
     const double lo = std::min(speed(i * h), speed((i + 1) * h));
     sum += rate_at(t + i * h, lo, a_bottom_ - 1) * h;
@@ -246,14 +247,14 @@ void StretchCost::row_at(std::size_t q, int vi, int ai, int lowest, int highest)
 
 void StretchCost::commands(std::size_t q, int vi, int ai, int lowest, int highest) {
   const std::size_t L = units_ + 1;
-  const double h = dt_ / kSub, t0 = static_cast<double>(q) * dt_, v = vi * dv_;
+  const double h = dt_ / sub_, t0 = static_cast<double>(q) * dt_, v = vi * dv_;
   const bool last = q + 1 >= instants_;
   const int rest_a = std::max(std::min(0, a_top_), a_bottom_);
   for (std::size_t k = 0; k < kTables; ++k) {
     std::fill(scratch_[k].begin(), scratch_[k].end(), kInf);
     if (vi == 0) scratch_[k][0] = 0.0;  // at rest at an instant: a stretch may end here
   }
-  std::array<double, kSub + 1> cum{};
+  std::array<double, kMaxSub + 1> cum{};
   // Then the interval to the next instant with each command, or a halt in it.
   auto then = [&](std::size_t next, std::size_t covered, double cost) {
     for (std::size_t k = 0; k < kTables; ++k) {
@@ -269,7 +270,7 @@ void StretchCost::commands(std::size_t q, int vi, int ai, int lowest, int highes
     if (nai < a_bottom_ || nai > a_top_ || nvi > v_top_) continue;
     const double na = nai * c_;
     // The interval's cost up to each sub-step (speeds below 0 count as rest).
-    for (int i = 0; i < kSub; ++i) {
+    for (int i = 0; i < sub_; ++i) {
       const double ta = i * h, tb = (i + 1) * h;
       const double lo = std::max(0.0, std::min(v + na * ta, v + na * tb));
       cum[static_cast<std::size_t>(i) + 1] = cum[static_cast<std::size_t>(i)] + rate_at(t0 + ta, lo, nai) * h;
@@ -281,17 +282,17 @@ void StretchCost::commands(std::size_t q, int vi, int ai, int lowest, int highes
       // stretch goes on from rest at the next instant.
       const double stop = nai < 0 ? std::min(dt_, -v / na) : dt_;
       const double nd = v * stop + 0.5 * na * stop * stop;
-      const std::size_t upto = static_cast<std::size_t>(std::min(kSub, static_cast<int>(std::floor(stop / h + kEps))));
+      const std::size_t upto = static_cast<std::size_t>(std::min(sub_, static_cast<int>(std::floor(stop / h + kEps))));
       const std::size_t covered = std::min(units_, static_cast<std::size_t>(std::floor(std::max(0.0, nd) / unit_ + kEps)));
       for (std::size_t l = 0; l <= covered; ++l) {
         scratch_[kFree][l] = std::min(scratch_[kFree][l], cum[upto]);
         scratch_[kHalt][l] = std::min(scratch_[kHalt][l], cum[upto]);
-        scratch_[kInstant][l] = std::min(scratch_[kInstant][l], cum[kSub]);
+        scratch_[kInstant][l] = std::min(scratch_[kInstant][l], cum[sub_]);
       }
-      if (!last && std::isfinite(cum[kSub])) then(row(q + 1, 0, rest_a), covered, cum[kSub]);
+      if (!last && std::isfinite(cum[sub_])) then(row(q + 1, 0, rest_a), covered, cum[sub_]);
       continue;
     }
-    if (!last && std::isfinite(cum[kSub])) then(row(q + 1, nvi, nai), static_cast<std::size_t>(2 * vi + nai), cum[kSub]);
+    if (!last && std::isfinite(cum[sub_])) then(row(q + 1, nvi, nai), static_cast<std::size_t>(2 * vi + nai), cum[sub_]);
   }
 }
 
@@ -309,9 +310,9 @@ void StretchCost::switches(std::size_t q, int vi, int ai, std::vector<double>& e
     // Up to the stop, and no faster than v_max (the constraint).
     const double span = na < 0 ? std::min(dt_, -v / na) : na > 0 ? std::min(dt_, (v_max_ - v) / na) : dt_;
     if (!(span > 0)) continue;
-    double before = 0.0;  // the interval's cost up to ta, by sub-steps of span / kSub
-    for (int i = 0; i < kSub; ++i) {
-      const double ta = span * i / kSub, tb = span * (i + 1) / kSub;
+    double before = 0.0;  // the interval's cost up to ta, by sub-steps of span / sub_
+    for (int i = 0; i < sub_; ++i) {
+      const double ta = span * i / sub_, tb = span * (i + 1) / sub_;
       const double va = std::max(0.0, v + na * ta), vb = std::max(0.0, v + na * tb);
       const double lo = std::min(va, vb), hi = std::max(va, vb);
       const double b = brake(t0 + ta, lo);
@@ -357,12 +358,13 @@ void StretchCost::table(std::size_t q, int vi, int ai, bool command, double need
   // [BrakesAtTheThreshold] braking from exactly `need` on, m to m + 1 units.
   const bool at_k = !levels_.empty() && need > 0;
   const std::size_t m = at_k ? static_cast<std::size_t>(std::floor(need / unit_ + kEps)) : 0;
+  std::size_t level = 0;
   for (std::size_t j = 0; j < cells_; ++j) {
     // Covering j cells covers at least l units (rounded down).
     const std::size_t l = std::min(units_, static_cast<std::size_t>(std::floor(static_cast<double>(j) * cell_ / unit_ + kEps)));
     // Both bound the same braking stretches: the larger counts.
     double w = scratch_[kFree][std::max(l, from)];
-    if (at_k && m <= to_k_) w = std::max(w, braking_at_threshold(j, need, m));
+    if (at_k && m <= to_k_) w = std::max(w, braking_at_threshold(j, need, m, level));
     if (halting) w = std::min(w, (*halting)[l]);
     out[j] = w;
   }

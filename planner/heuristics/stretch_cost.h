@@ -105,9 +105,13 @@ class StretchCost {
   // one per slice; tables hold `cells` entries of `cell` progress each.
   // accel_hulls: per slice, one per acceleration of the lattice (lowest
   // first), or none.
+  // fineness (1 to 4): sub-steps of an interval 8 times it, of a braking
+  // phase 32, 64, 128 or 256 (finer on journeys of many stretches, where the
+  // error is paid once a stretch and the tables' seconds are small beside
+  // the search's).
   StretchCost(const KinematicBound& kinematics, double width, const std::vector<RateHull>& hulls,
               const std::vector<std::vector<RateHull>>& accel_hulls, double cell, std::size_t cells,
-              const BrakingEntry& braking);
+              const BrakingEntry& braking, int fineness = 1);
 
   bool usable() const { return usable_; }
   // Entry i of `out`: the least cost of a stretch from rest whose first
@@ -145,13 +149,16 @@ class StretchCost {
   // Per level, the row for (q, v, a) into cross_scratch_, from instant q + 1.
   void crossings(std::size_t q, int vi, int ai, int lowest, int highest);
   // Least braking stretch covering cell j, `need` to go to K, from the row
-  // in cross_scratch_; +inf where none.
-  double braking_at_threshold(std::size_t j, double need, std::size_t m) const;
+  // in cross_scratch_; +inf where none. `level`: 0 for the first cell, then
+  // kept between calls for ascending j.
+  double braking_at_threshold(std::size_t j, double need, std::size_t m, std::size_t& level) const;
   // `command`: one may still be given at instant q.
   void table(std::size_t q, int vi, int ai, bool command, double need, After next, std::vector<double>& out);
 
+  static constexpr int kMaxSub = 32;
   const KinematicBound& kin_;
   bool usable_ = false;
+  int sub_ = 8, brake_sub_ = 32;  // sub-steps of an interval, of a braking phase
   double width_ = 0.0, dt_ = 0.0, c_ = 0.0, dv_ = 0.0, unit_ = 0.0, jerk_ = 0.0, v_max_ = 0.0;
   int v_top_ = 0, a_bottom_ = 0, a_top_ = 0;
   std::size_t vs_ = 0, as_ = 0;
@@ -176,6 +183,7 @@ class StretchCost {
   // [BrakesAtTheThreshold] cross_[k][cross_row(q, v, a) + m]: reaching K,
   // m to m + 1 units away, at a speed of at least levels_[k], then braking.
   std::vector<double> levels_;
+  std::vector<double> level_reach_;  // braking distance from each level
   std::size_t to_k_ = 0;  // the largest m
   std::vector<std::vector<float>> cross_;
   std::vector<std::vector<double>> cross_scratch_;

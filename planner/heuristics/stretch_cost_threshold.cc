@@ -19,7 +19,6 @@ namespace pddl::planner {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kEps = 1e-9;
-constexpr int kSub = 32;  // sub-steps per interval, as the other program's
 // The tables' entries (floats) together: 2^26, 256 MB (the 50 m rover, four
 // levels, needs 59 M).
 constexpr double kMaxEntries = static_cast<double>(1 << 26);
@@ -117,6 +116,8 @@ void StretchCost::plan_threshold() {
   const double top = static_cast<double>(v_top_) * dv_;
   for (std::size_t k = 0; k < fit; ++k) levels_.push_back(kLevelOrder[k] * top);
   std::sort(levels_.begin(), levels_.end());
+  level_reach_.clear();
+  for (double u : levels_) level_reach_.push_back(braking_distance(u, jerk_));
   cross_.assign(levels_.size(), std::vector<float>(instants_ * vs_ * as_ * (to_k_ + 1), std::numeric_limits<float>::infinity()));
   cross_scratch_.assign(levels_.size(), std::vector<double>(to_k_ + 1, kInf));
 }
@@ -133,10 +134,10 @@ void StretchCost::plan_threshold() {
 void StretchCost::crossings(std::size_t q, int vi, int ai, int lowest, int highest) {
   const std::size_t M = to_k_;
   for (auto& row : cross_scratch_) std::fill(row.begin(), row.end(), kInf);
-  const double h = dt_ / kSub, t0 = static_cast<double>(q) * dt_, v = vi * dv_;
+  const double h = dt_ / sub_, t0 = static_cast<double>(q) * dt_, v = vi * dv_;
   const bool last = q + 1 >= instants_;
   const int rest_a = std::max(std::min(0, a_top_), a_bottom_);
-  std::array<double, kSub + 1> cum{};
+  std::array<double, kMaxSub + 1> cum{};
   for (int step = lowest; step <= highest; ++step) {
     const int nai = ai + step;
     if (nai < a_bottom_ || nai > a_top_) continue;
@@ -149,7 +150,7 @@ void StretchCost::crossings(std::size_t q, int vi, int ai, int lowest, int highe
     if (halts) span = nai < 0 ? std::min(dt_, -v / na) : dt_;
     const double fast = na > 0 ? (v_max_ - v) / na : kInf;  // v exceeds v_max after this
     const double x_end = v * span + 0.5 * na * span * span;
-    for (int i = 0; i < kSub; ++i) {
+    for (int i = 0; i < sub_; ++i) {
       const double ta = i * h, tb = (i + 1) * h;
       const double lo = std::max(0.0, std::min(v + na * ta, v + na * tb));
       cum[static_cast<std::size_t>(i) + 1] = cum[static_cast<std::size_t>(i)] + rate_at(t0 + ta, lo, nai) * h;
@@ -169,12 +170,12 @@ void StretchCost::crossings(std::size_t q, int vi, int ai, int lowest, int highe
         const double tau_hi = std::min({when(std::min(r_hi, x_end)), fast, span});
         const double v_lo = std::max(0.0, std::min(v + na * tau_lo, v + na * tau_hi));
         const double v_hi = std::max(v + na * tau_lo, v + na * tau_hi);
-        const std::size_t before = std::min<std::size_t>(kSub, static_cast<std::size_t>(std::floor(tau_lo / h + kEps)));
+        const std::size_t before = std::min<std::size_t>(sub_, static_cast<std::size_t>(std::floor(tau_lo / h + kEps)));
         const double cost = cum[before] + brake(t0 + tau_lo, v_lo);
         for (std::size_t k = 0; k < levels_.size(); ++k)
           if (v_hi >= levels_[k] - 1e-9) cross_scratch_[k][m] = std::min(cross_scratch_[k][m], cost);
       }
-      if (last || !std::isfinite(cum[kSub])) continue;
+      if (last || !std::isfinite(cum[sub_])) continue;
       if (halts) {
         // At rest within the interval, short of K: on from rest at the next
         // instant, r less the halt's progress (two cells at most).
@@ -185,7 +186,7 @@ void StretchCost::crossings(std::size_t q, int vi, int ai, int lowest, int highe
         for (std::size_t k = 0; k < levels_.size(); ++k) {
           double next = cross_[k][at + m2];
           if (m2 + 1 <= M && left > static_cast<double>(m2) + kEps) next = std::min(next, static_cast<double>(cross_[k][at + m2 + 1]));
-          cross_scratch_[k][m] = std::min(cross_scratch_[k][m], cum[kSub] + next);
+          cross_scratch_[k][m] = std::min(cross_scratch_[k][m], cum[sub_] + next);
         }
         continue;
       }
@@ -193,20 +194,19 @@ void StretchCost::crossings(std::size_t q, int vi, int ai, int lowest, int highe
       if (nvi > v_top_ || covered > m) continue;  // the next instant is off the lattice, or K is reached
       const std::size_t at = cross_row(q + 1, nvi, nai) + (m - covered);
       for (std::size_t k = 0; k < levels_.size(); ++k)
-        cross_scratch_[k][m] = std::min(cross_scratch_[k][m], cum[kSub] + static_cast<double>(cross_[k][at]));
+        cross_scratch_[k][m] = std::min(cross_scratch_[k][m], cum[sub_] + static_cast<double>(cross_[k][at]));
     }
   }
 }
 
-double StretchCost::braking_at_threshold(std::size_t j, double need, std::size_t m) const {
+double StretchCost::braking_at_threshold(std::size_t j, double need, std::size_t m, std::size_t& level) const {
   if (m > to_k_) return kInf;
   // The stretch covers r + braking_distance(u) >= j cell: u at least the
-  // speed whose braking covers the rest; the highest level not above it.
+  // speed whose braking covers the rest; the highest level not above it
+  // (level: where the last cell's search ended, cells ascending).
   const double extra = static_cast<double>(j) * cell_ - need;
-  std::size_t k = 0;
-  for (std::size_t i = 1; i < levels_.size(); ++i)
-    if (braking_distance(levels_[i], jerk_) <= extra) k = i;
-  return cross_scratch_[k][m];
+  while (level + 1 < levels_.size() && level_reach_[level + 1] <= extra) ++level;
+  return cross_scratch_[level][m];
 }
 
 }  // namespace pddl::planner

@@ -51,6 +51,8 @@ StretchSchedule::StretchSchedule(SliceRates rates, KinematicBound& kinematics, d
   // non-negative (monotone_) the wait before it costs no less than nothing.
   // So its start is rounded up to the instant, and the table's rows are the
   // instants. Elsewhere rows are slices (every stride_), starts rounded down.
+  // The stretch programs' sub-steps: finer on journeys of many stretches.
+  fineness_ = std::clamp(max_resets / 2, 1, 4);
   const double dt = kinematics_.step();
   const double horizon = static_cast<double>(n) * w;
   instant_rows_ = kinematics_.on_lattice() && monotone_ && dt > 0.0 && horizon / dt <= kMaxInstantRows;
@@ -170,7 +172,7 @@ void StretchSchedule::fill_costs() {
   const double w = rates_.width;
   cost_.assign(rows_ * stretch_cells_, kInf);
   if (!rates_.hulls.empty() && kinematics_.on_lattice()) {
-    trajectory_.emplace(kinematics_, w, rates_.hulls, rates_.accel_hulls, cell_, stretch_cells_, braking_);
+    trajectory_.emplace(kinematics_, w, rates_.hulls, rates_.accel_hulls, cell_, stretch_cells_, braking_, fineness_);
     if (!trajectory_->usable()) trajectory_.reset();
     rates_.hulls = {};  // sampled into the trajectory's tables
     rates_.accel_hulls = {};

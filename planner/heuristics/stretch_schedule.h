@@ -113,6 +113,7 @@ class StretchSchedule {
   std::size_t rows_ = 0;
   std::size_t layers_ = 1;          // "at least j pairs" kept for j = 1 .. layers_
   bool table_known_ = false;        // the table says more than "pairs cost at least nothing"
+  int fineness_ = 1;                // of the stretch programs (stretch_cost.h)
   bool monotone_ = false;           // kappa, alpha, gamma >= 0: longer, later stretches cost no less
   std::size_t stretch_cells_ = 0;   // cells of one stretch (to the gain)
   std::size_t progress_cells_ = 0;  // cells of the largest progress
