@@ -1,4 +1,5 @@
-; A long journey: 100 m (at least 76 coolings), with t-max 30 s a metre as the family has
+; A long journey: 100 m (at least 64 coolings: a stretch covers 130 cm and its braking,
+; at most 24 cm from v-max), with t-max 30 s a metre as the family has
 ; it. The charge is raised too, 1,000 C above the reserve c-min for every 10 m (the
 ; shorter journeys have 1,000 C and need less): over t-max the steady drain alone takes
 ; 0.89 C a second, and the reserve must not be what makes a long journey unsolvable.
