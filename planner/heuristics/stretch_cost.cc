@@ -269,12 +269,7 @@ void StretchCost::commands(std::size_t q, int vi, int ai, int lowest, int highes
     const int nvi = vi + nai;
     if (nai < a_bottom_ || nai > a_top_ || nvi > v_top_) continue;
     const double na = nai * c_;
-    // The interval's cost up to each sub-step (speeds below 0 count as rest).
-    for (int i = 0; i < sub_; ++i) {
-      const double ta = i * h, tb = (i + 1) * h;
-      const double lo = std::max(0.0, std::min(v + na * ta, v + na * tb));
-      cum[static_cast<std::size_t>(i) + 1] = cum[static_cast<std::size_t>(i)] + rate_at(t0 + ta, lo, nai) * h;
-    }
+    interval_costs(t0, v, nai, cum);
     if (nvi < 0 || (nvi == 0 && nai <= 0 && vi > 0)) {
       // At rest within the interval or at its end: a halt. It ends the
       // stretch (the cost up to the last sub-step boundary before the stop,
@@ -293,6 +288,17 @@ void StretchCost::commands(std::size_t q, int vi, int ai, int lowest, int highes
       continue;
     }
     if (!last && std::isfinite(cum[sub_])) then(row(q + 1, nvi, nai), static_cast<std::size_t>(2 * vi + nai), cum[sub_]);
+  }
+}
+
+void StretchCost::interval_costs(double t0, double v, int nai, std::array<double, kMaxSub + 1>& cum) const {
+  // Each sub-step at its lowest speed (speeds below 0 count as rest).
+  const double h = dt_ / sub_, na = nai * c_;
+  cum[0] = 0.0;
+  for (int i = 0; i < sub_; ++i) {
+    const double ta = i * h, tb = (i + 1) * h;
+    const double lo = std::max(0.0, std::min(v + na * ta, v + na * tb));
+    cum[static_cast<std::size_t>(i) + 1] = cum[static_cast<std::size_t>(i)] + rate_at(t0 + ta, lo, nai) * h;
   }
 }
 

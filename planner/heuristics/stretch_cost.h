@@ -141,6 +141,10 @@ class StretchCost {
   std::size_t row(std::size_t q, int vi, int ai) const {
     return ((q * vs_ + static_cast<std::size_t>(vi)) * as_ + static_cast<std::size_t>(ai - a_bottom_)) * (units_ + 1);
   }
+  static constexpr int kMaxSub = 32;
+  // cum[i]: the interval from instant time t0 at speed v with acceleration
+  // index nai, costed over its first i sub-steps (both programs).
+  void interval_costs(double t0, double v, int nai, std::array<double, kMaxSub + 1>& cum) const;
   // [BrakesAtTheThreshold] (stretch_cost_threshold.cc)
   std::size_t cross_row(std::size_t q, int vi, int ai) const {
     return ((q * vs_ + static_cast<std::size_t>(vi)) * as_ + static_cast<std::size_t>(ai - a_bottom_)) * (to_k_ + 1);
@@ -155,7 +159,6 @@ class StretchCost {
   // `command`: one may still be given at instant q.
   void table(std::size_t q, int vi, int ai, bool command, double need, After next, std::vector<double>& out);
 
-  static constexpr int kMaxSub = 32;
   const KinematicBound& kin_;
   bool usable_ = false;
   int sub_ = 8, brake_sub_ = 32;  // sub-steps of an interval, of a braking phase

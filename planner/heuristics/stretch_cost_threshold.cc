@@ -150,11 +150,7 @@ void StretchCost::crossings(std::size_t q, int vi, int ai, int lowest, int highe
     if (halts) span = nai < 0 ? std::min(dt_, -v / na) : dt_;
     const double fast = na > 0 ? (v_max_ - v) / na : kInf;  // v exceeds v_max after this
     const double x_end = v * span + 0.5 * na * span * span;
-    for (int i = 0; i < sub_; ++i) {
-      const double ta = i * h, tb = (i + 1) * h;
-      const double lo = std::max(0.0, std::min(v + na * ta, v + na * tb));
-      cum[static_cast<std::size_t>(i) + 1] = cum[static_cast<std::size_t>(i)] + rate_at(t0 + ta, lo, nai) * h;
-    }
+    interval_costs(t0, v, nai, cum);
     // tau with x(tau) = r, within [0, span] (+inf: not reached).
     auto when = [&](double r) {
       if (r <= 0) return 0.0;

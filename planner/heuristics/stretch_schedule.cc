@@ -202,26 +202,21 @@ bool StretchSchedule::current_own(const core::State& s, double now, After next) 
   return trajectory_ && trajectory_->current(s, now, next, own_);
 }
 
-double StretchSchedule::dwell_at(double t, double seconds) const {
+double StretchSchedule::pro_rata(const std::vector<double>& prefix, const std::vector<double>& rate, double t) const {
   const double w = rates_.width;
+  const double q = std::clamp(t / w, 0.0, static_cast<double>(slices()));
+  const std::size_t k = std::min(static_cast<std::size_t>(std::floor(q)), slices() - 1);
+  return prefix[k] + rate[k] * (q - static_cast<double>(k)) * w;
+}
+
+double StretchSchedule::dwell_at(double t, double seconds) const {
   const double end = std::max(0.0, t) + seconds;
-  if (end > static_cast<double>(slices()) * w * (1.0 + 1e-12)) return kInf;
-  auto at = [&](double x) {
-    const double q = std::clamp(x / w, 0.0, static_cast<double>(slices()));
-    const std::size_t k = std::min(static_cast<std::size_t>(std::floor(q)), slices() - 1);
-    return dwell_prefix_[k] + rates_.dwell[k] * (q - static_cast<double>(k)) * w;
-  };
-  return at(end) - at(std::max(0.0, t));
+  if (end > static_cast<double>(slices()) * rates_.width * (1.0 + 1e-12)) return kInf;
+  return pro_rata(dwell_prefix_, rates_.dwell, end) - pro_rata(dwell_prefix_, rates_.dwell, std::max(0.0, t));
 }
 
 double StretchSchedule::line_time(std::size_t j, double t0, double t1) const {
-  const double w = rates_.width;
-  auto at = [&](double t) {
-    const double q = std::clamp(t / w, 0.0, static_cast<double>(slices()));
-    const std::size_t k = std::min(static_cast<std::size_t>(std::floor(q)), slices() - 1);
-    return alpha_prefix_[j][k] + rates_.alpha[j][k] * (q - static_cast<double>(k)) * w;
-  };
-  return t1 > t0 ? at(t1) - at(t0) : 0.0;
+  return t1 > t0 ? pro_rata(alpha_prefix_[j], rates_.alpha[j], t1) - pro_rata(alpha_prefix_[j], rates_.alpha[j], t0) : 0.0;
 }
 
 void StretchSchedule::stretch_costs(std::size_t start, const std::vector<double>& env, const std::vector<double>& times,

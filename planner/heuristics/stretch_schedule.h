@@ -83,6 +83,8 @@ class StretchSchedule {
   void stretch_costs(std::size_t start, const std::vector<double>& env, const std::vector<double>& times,
                      std::size_t cells, std::vector<double>& out, double spacing, double from,
                      double until = 0.0) const;
+  // A per-slice rate's prefix sums read at t, the slice holding t pro rata.
+  double pro_rata(const std::vector<double>& prefix, const std::vector<double>& rate, double t) const;
   // Sum of line j's intercept over [t0, t1] seconds, slices taken pro rata.
   double line_time(std::size_t j, double t0, double t1) const;
   // Least cost of at least `resets` dwell-and-stretch pairs whose first
