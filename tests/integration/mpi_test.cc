@@ -184,9 +184,9 @@ TEST(MpiRover, TwoAndThreeRanksFindTheKnownOptimumWithTheWorkSpread) {
 
 TEST(MpiRover, ATimeLimitStopsEveryRank) {
   SKIP_WITHOUT_MPI();
-  // rover-5m takes about 20 s of search serially: two seconds stop it.
+  // rover-10m takes minutes of search: two seconds stop it.
   std::vector<std::string> args = mpirun(2);
-  args.insert(args.end(), {ROVER_DOMAIN, ROOT + "/problems/rover-5m.pddl", "--optimal", "--time-limit", "2",
+  args.insert(args.end(), {ROVER_DOMAIN, ROOT + "/problems/rover-10m.pddl", "--optimal", "--time-limit", "2",
                            "--external-path", ROVER_LIBRARY_DIR});
   const Child c = run(args);
   EXPECT_EQ(c.code, 5) << c.err;
@@ -196,7 +196,9 @@ TEST(MpiRover, ATimeLimitStopsEveryRank) {
 TEST(MpiRover, ASignalToOneRankEndsEveryRank) {
   SKIP_WITHOUT_MPI();
   std::vector<std::string> args = mpirun(2);
-  args.insert(args.end(), {ROVER_DOMAIN, ROOT + "/problems/rover-5m.pddl", "--optimal", "--external-path",
+  // rover-10m: a search far longer than the 4 s before the signal (5 m now
+  // ends within them on 2 ranks).
+  args.insert(args.end(), {ROVER_DOMAIN, ROOT + "/problems/rover-10m.pddl", "--optimal", "--external-path",
                            ROVER_LIBRARY_DIR});
   const Child c = run(args, 4.0);
   EXPECT_EQ(c.code, 8) << c.err;  // the other rank hears STOP, then DONE: interrupted too
