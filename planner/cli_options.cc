@@ -24,8 +24,9 @@ std::string usage_error(const RunOptions& o) {
            readable(kMaxTicks) + "; give a larger --delta or a shorter --horizon";
   }
   if (o.search.bound >= 0 && o.satisficing) return "--bound needs an optimal search; it cannot go with --satisficing";
-  if (o.search.threads > 1 && (o.satisficing || o.search.bound >= 0)) {
-    return "--threads runs A* (HDA*); it cannot go with --satisficing or --bound";
+  if (o.search.threads > 1 && o.satisficing) return "--threads runs A* (HDA*); it cannot go with --satisficing";
+  if (o.search.threads > 2 && o.search.bound >= 0) {
+    return "--bound runs on at most 2 threads (one finds plans, one proves the bound); give --threads 2";
   }
   if (o.epsilon >= o.search.dt) {
     return "--epsilon " + readable(o.epsilon) + " must be smaller than --delta " +
@@ -84,7 +85,8 @@ void add_options(CLI::App& app, CommandLine& c) {
                  "with --optimal it stops there, else it goes on to improve the plan and the bound")
       ->check(cli::non_negative());
   app.add_option("--threads", opt.search.threads,
-                 "hash-distributed A* (HDA*) on N threads: the same optimal cost, the work shared by state hash")
+                 "hash-distributed A* (HDA*) on N threads: the same optimal cost, the work shared by state hash; "
+                 "with --bound, 2: one thread finds plans, one proves the bound")
       ->check(cli::count_in(1, 256));
   app.add_option("--precision", opt.search.precision,
                  "merge states whose fluents agree on this grid (approximate; 0 = exact)")->check(cli::non_negative());

@@ -30,7 +30,7 @@ double proven_gap(const SearchResult& r) {
   return r.lower_bound > 0.0 ? r.cost / r.lower_bound - 1.0 : std::numeric_limits<double>::infinity();
 }
 
-void print_statistics(std::ostream& err, const SearchResult& r, double dt) {
+void print_statistics(std::ostream& err, const SearchResult& r, double dt, bool bounded) {
   const SearchStatistics& s = r.stats;
   err << "[search] dt " << dt << " s: " << to_string(r.status) << (r.optimal ? " (optimal)" : "");
   if (r.status == SearchStatus::SOLVED && !r.optimal && !std::isnan(r.lower_bound)) {
@@ -42,7 +42,11 @@ void print_statistics(std::ostream& err, const SearchResult& r, double dt) {
     err << "[search] cost " << r.cost << ", lower bound " << r.lower_bound << ", gap " << 100.0 * proven_gap(r) << "%"
         << (r.optimal ? " (optimal)" : "") << "\n";
   }
-  if (s.threads > 1) err << "[search] HDA* on " << s.threads << " threads (the counts above are their sums)\n";
+  if (s.threads > 1 && bounded) {
+    err << "[search] " << s.threads << " threads, weighted A* and A* (the counts above are their sums)\n";
+  } else if (s.threads > 1) {
+    err << "[search] HDA* on " << s.threads << " threads (the counts above are their sums)\n";
+  }
   if (s.ranks > 1) {
     err << "[search] HDA* on " << s.ranks << " MPI ranks (the counts above are their sums; peak memory is the largest "
         << "rank's); expanded by rank:";
@@ -175,6 +179,10 @@ int report_failure(std::ostream& err, const SearchResult& r, const SearchOptions
 // The search that search() runs for these options, as a person reads it.
 std::string search_name(const RunOptions& opt, const SearchOptions& so, const TaskFacts& facts) {
   if (opt.satisficing) return "greedy best-first";
+  if (so.bound >= 0 && so.threads > 1 && facts.metric_nonnegative) {
+    return std::string(opt.optimal ? "weighted A* to the bound" : "anytime weighted A* with a proven bound") +
+           ", and A* proving the bound on a second thread";
+  }
   if (so.bound >= 0) return opt.optimal ? "weighted A* to the bound" : "anytime weighted A* with a proven bound";
   if (so.distributed && facts.metric_nonnegative) return "HDA* (hash-distributed A*) on " + std::to_string(so.ranks) + " MPI ranks";
   if (so.distributed) return "A* on every MPI rank alike (HDA* needs metric increments proven non-negative)";
@@ -215,7 +223,7 @@ std::optional<SearchResult> search_round(const core::Task& task, const TaskFacts
   SearchOptions threaded = so;  // HDA*: a heuristic for each further thread
   threaded.make_heuristic = [&] { return make_heuristic(hname, task, facts, ho); };
   SearchResult r = search(task, sim, facts, *h, threaded);
-  if (!opt.quiet) print_statistics(err, r, so.dt);
+  if (!opt.quiet) print_statistics(err, r, so.dt, so.bound >= 0);
   // The search's own memory check (it counts the registry's next doubling)
   // is the run's memory limit too.
   if (r.status == SearchStatus::MEMORY_LIMIT) core::request_stop(core::StopReason::MEMORY_LIMIT);

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "planner/search/best_first.h"
+#include "planner/search/bound_share.h"
 
 namespace pddl::planner {
 
@@ -28,6 +29,13 @@ std::optional<SearchResult> first_plan(const core::Task& task, core::Simulator& 
   SearchOptions greedy = options;
   greedy.mode = SearchMode::SATISFICING;
   greedy.time_limit = seconds;
+  if (BoundShare* share = options.share) {  // bounded_pair.h: greedy search proves nothing, but stops with the pair
+    greedy.share = nullptr;
+    greedy.stop = [share, outer = options.stop]() -> std::optional<SearchStatus> {
+      if (share->over.load()) return SearchStatus::INTERRUPTED;
+      return outer ? outer() : std::nullopt;
+    };
+  }
   BestFirstSearch gbfs(task, sim, facts, heuristic, greedy);
   SearchResult r = gbfs.run();
   if (r.status != SearchStatus::SOLVED) return std::nullopt;
@@ -85,7 +93,7 @@ SearchResult bounded_search(const core::Task& task, core::Simulator& sim, const 
     greedy = first_plan(task, sim, facts, heuristic, options, left);
     if (!greedy) continue;
     found_at = since(start);
-    engine.offer_plan(greedy->cost);
+    engine.offer_plan(greedy->cost, greedy->end_time);
   }
   SearchResult r = engine.end();
   if (!greedy || r.status == SearchStatus::SOLVED) return r;  // its own plan, or none at all

@@ -2,12 +2,17 @@
 
 #include <cmath>
 
+#include "planner/search/bound_share.h"
+
 namespace pddl::planner {
 
 void BestFirstSearch::initialize() {
   core::State s0;
   if (!start_state(s0)) return;
   metric0_ = path_metric(s0);
+  // With a second thread raising the bound (bounded_pair.h), weighted A*
+  // takes every pop.
+  schedule_ = WeightSchedule(options_.bound, options_.share ? 0 : 1, options_.quiet_pops);
   consider(-1, Label{}, s0, false);
 }
 
@@ -35,7 +40,10 @@ void BestFirstSearch::consider(std::int32_t parent, const Label& label, const co
   NodeInfo info{g, h, s.time, parent, label, false, false, !s.fired_now.empty(), ends_now};
   const StateId id = space_.add(s, info);
   if (bounded()) {
-    open_.push({g + search_weight() * h, h, seq_++, id.value()});
+    for (std::size_t i = 0; i < schedule_.heaps(); ++i) {
+      if (schedule_.live(i)) heap(i).push({g + schedule_.weight(i) * h, h, seq_, id.value()});
+    }
+    ++seq_;
     by_f_.push({g + h, id.value()});
     return;
   }
@@ -53,9 +61,20 @@ void BestFirstSearch::expand(StateId id, const core::State& s) {
 
 SearchEngine::Step BestFirstSearch::step() {
   if (bounded()) return step_bounded();
+  BoundShare* share = greedy() ? nullptr : options_.share;  // the prover of bounded_pair.h, or nullptr
+  if (share) {
+    if (share->over.load()) return Step::DONE;
+    upper_bound_ = std::min(upper_bound_, share->incumbent.load());
+  }
   while (!open_.empty()) {
     const OpenEntry top = open_.top();
-    if (!greedy() && !negative_ && top.primary >= upper_bound_ - 1e-9) return Step::DONE;  // the known plan is optimal
+    if (!greedy() && !negative_ && top.primary >= upper_bound_ - 1e-9) {  // the known plan is optimal
+      if (share) proved_optimal(*share);
+      return Step::DONE;
+    }
+    // Stale or not, the least f queued is at most the least f open, and so
+    // at most the optimum, while it is below the known plan.
+    if (share) share->prove(top.primary);
     open_.pop();
     const StateId id(top.id);
     if (!space_.close(id, current_, stats_.reopened_stale)) continue;
@@ -68,13 +87,25 @@ SearchEngine::Step BestFirstSearch::step() {
       }
       // With non-negative increments the first goal popped is optimal (A*)
       // or good enough (greedy). Otherwise keep going: branch and bound.
-      if (!negative_) return Step::DONE;
+      if (!negative_) {
+        if (share) share->over.store(true);
+        return Step::DONE;
+      }
       continue;
     }
     expand(id, current_);
     return Step::CONTINUE;
   }
+  if (share) proved_optimal(*share);  // nothing below the known plan is left
   return Step::DONE;
+}
+
+void BestFirstSearch::proved_optimal(BoundShare& share) const {
+  if (std::isfinite(upper_bound_)) {
+    share.prove(upper_bound_);
+    share.incumbent_optimal.store(true);
+  }
+  share.over.store(true);
 }
 
 void BestFirstSearch::finish(bool stopped) {

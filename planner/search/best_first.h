@@ -7,19 +7,21 @@
 // keeps going past the first goal as a branch and bound over the whole
 // space within the horizon, and returns the best plan it saw.
 //
-// Bounded (SearchOptions::bound = w >= 0, best_first_bound.cc): the open
-// list is ordered by g + W h (weighted A*), and a second heap holds every
-// open record by g + h. As in optimistic search (Thayer and Ruml, 2008),
-// W = 1 + max(2 w, 0.1) looks for plans more greedily than the bound asks,
-// since the bound is proven on the second heap, not by W: on the 10 m
-// rover, W = 1.01 found no plan in 100 s where W = 1.1 found one in 7 s. Records are never reopened in place: a
+// Bounded (SearchOptions::bound = w >= 0, best_first_bound.cc): open lists
+// ordered by g + W h (weighted A*, at two weights W), and a second heap
+// holds every open record by g + h. As in optimistic search (Thayer and
+// Ruml, 2008), each W is greedier than the bound asks (weight_schedule.h),
+// since the bound is proven on the second heap, not by W. Records are never reopened in place: a
 // cheaper path to a stored state is a new record (search_space.h), so some
 // record on an optimal path is always open with its optimal g, and the
 // least g + h open (L) is at most the optimum C*. Once a plan of cost C is
-// known, expansions alternate between the two heaps (the first finds
+// known, expansions are shared between the two heaps (the first finds
 // cheaper plans, the second raises L), states with g + h >= C are cut, and
 // the search stops when C <= (1 + w) L (OPTIMAL) or C <= L (ANYTIME, or
 // the limits first): C / L - 1 is the proven gap.
+//
+// How the two heaps share the expansions, and how the weight falls when
+// weighted A* goes quiet: [WeightSchedule], weight_schedule.h.
 #pragma once
 
 #include <algorithm>
@@ -28,6 +30,7 @@
 #include <vector>
 
 #include "planner/search/search_engine.h"
+#include "planner/search/weight_schedule.h"
 
 namespace pddl::planner {
 
@@ -40,11 +43,11 @@ class BestFirstSearch final : public SearchEngine {
   // reaches it: then nothing cheaper exists.
   void set_upper_bound(double cost) { upper_bound_ = cost; }
   double open_bound() const override;
-  // Bounded: a plan of this cost was found elsewhere (a greedy search,
+  // Bounded: a plan of this cost, ending at end_time, was found elsewhere (a greedy search,
   // anytime.h): it is the incumbent until a cheaper one is popped, and the
   // search ends once the bound holds for it (the result then has no plan
   // of its own, and open_bound() is the proven lower bound).
-  void offer_plan(double cost);
+  void offer_plan(double cost, double end_time);
   // A plan is known: popped here, or offered.
   bool found() const { return std::isfinite(best_g_); }
 
@@ -67,13 +70,18 @@ class BestFirstSearch final : public SearchEngine {
   void initialize() override;
   Step step() override;
   void finish(bool stopped) override;
-  std::size_t open_size() const override { return open_.size(); }
+  std::size_t open_size() const override { return bounded() ? by_f_.size() : open_.size(); }
 
   // A successor (or the root, parent < 0): dominance, heuristic, open list.
   void consider(std::int32_t parent, const Label& label, const core::State& s, bool ends_now);
   bool greedy() const { return options_.mode == SearchMode::SATISFICING; }
   bool bounded() const { return !greedy() && options_.bound >= 0.0 && !negative_; }
-  double search_weight() const { return 1.0 + std::max(2.0 * options_.bound, 0.1); }
+  // Bounded, [WeightSchedule]: weighted A* quiet for long enough? Then
+  // the open list re-keyed for the schedule's next weight.
+  void maybe_quiet();
+  // The prover of bounded_pair.h: its open list reached the known plan (or
+  // ran out): that plan is optimal, and the search is over.
+  void proved_optimal(BoundShare& share) const;
   // Bounded: the next record to expand (from either heap, see above), or
   // -1 when both are empty; a goal ends the search once the bound holds.
   Step step_bounded();
@@ -88,11 +96,20 @@ class BestFirstSearch final : public SearchEngine {
   void announce_bound(const char* why);
   void expand(StateId id, const core::State& s);
 
-  std::priority_queue<OpenEntry, std::vector<OpenEntry>, OpenCompare> open_;
+  using OpenHeap = std::priority_queue<OpenEntry, std::vector<OpenEntry>, OpenCompare>;
+  OpenHeap open_;
+  // Bounded: the second weighted heap ([WeightSchedule]); heap(0) is open_.
+  OpenHeap open_alt_;
+  OpenHeap& heap(std::size_t i) { return i == 0 ? open_ : open_alt_; }
+  // Bounded: the next live record of weighted heap i, or -1 when it has none.
+  std::int32_t pop_weighted(std::size_t i);
   // Bounded: (g + h, id) of every record pushed, least first (lazy deletion).
   using FEntry = std::pair<double, std::int32_t>;
   std::priority_queue<FEntry, std::vector<FEntry>, std::greater<>> by_f_;
-  bool take_by_f_ = false;  // bounded: alternate heaps once a plan is known
+  // Bounded: the weights of the weighted heaps and the heaps' shares
+  // ([WeightSchedule]), and where in a round of the shares we are.
+  WeightSchedule schedule_{0.0, 1, 1};
+  std::uint32_t turn_ = 0;
   double lower_ = 0.0;      // bounded: the last proven lower bound
   double announced_at_ = -1.0;
   std::uint64_t seq_ = 0;

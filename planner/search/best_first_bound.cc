@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "planner/search/best_first.h"
+#include "planner/search/bound_share.h"
 
 namespace pddl::planner {
 
@@ -33,30 +34,81 @@ double BestFirstSearch::least_open_f() {
   return std::numeric_limits<double>::infinity();
 }
 
+std::int32_t BestFirstSearch::pop_weighted(std::size_t i) {
+  OpenHeap& open = heap(i);
+  while (!open.empty()) {
+    const std::int32_t id = open.top().id;
+    open.pop();
+    const NodeInfo& node = space_.node(StateId(id));
+    if (node.closed || node.dead) {  // expanded from another heap, or superseded
+      ++stats_.reopened_stale;
+      space_.release(StateId(id));
+      continue;
+    }
+    // Queued before the plan that now makes it useless: left to the heap of
+    // g + h, where its g + h >= C keeps L at C.
+    if (node.g + node.h >= upper_bound_ - 1e-9) continue;
+    schedule_.popped();
+    return id;
+  }
+  return -1;  // every live record is in every live heap: nothing is open
+}
+
 std::int32_t BestFirstSearch::pop_bounded() {
-  // Before the first plan, weighted A* alone; then one from each in turn.
-  take_by_f_ = found() && !take_by_f_;
-  if (take_by_f_) {
+  // A round: the schedule's share of pops of least g + h (none before the
+  // first plan), then one from each live weighted heap.
+  if (found()) maybe_quiet();
+  std::size_t live = 0;
+  for (std::size_t i = 0; i < schedule_.heaps(); ++i) live += schedule_.live(i) ? 1 : 0;
+  const std::uint32_t share = found() ? schedule_.f_share() : 0;
+  const std::uint32_t round = share + static_cast<std::uint32_t>(live);
+  const std::uint32_t at = round == 0 ? 0 : turn_++ % round;
+  if (live == 0 || at < share) {
     if (!std::isfinite(least_open_f())) return -1;
     const std::int32_t id = by_f_.top().second;
     by_f_.pop();
     return id;
   }
-  while (!open_.empty()) {
-    const std::int32_t id = open_.top().id;
-    open_.pop();
-    const NodeInfo& node = space_.node(StateId(id));
-    if (node.closed || node.dead) {  // expanded from the other heap, or superseded
-      ++stats_.reopened_stale;
-      space_.release(StateId(id));
-      continue;
-    }
-    // Queued before the plan that now makes it useless: left to the other
-    // heap, where its g + h >= C keeps L at C.
-    if (node.g + node.h >= upper_bound_ - 1e-9) continue;
-    return id;
+  std::size_t pick = at - share;  // the pick-th live heap
+  for (std::size_t i = 0; i < schedule_.heaps(); ++i) {
+    if (!schedule_.live(i)) continue;
+    if (pick-- == 0) return pop_weighted(i);
   }
-  return -1;  // every record is in both heaps: nothing is open
+  return -1;
+}
+
+void BestFirstSearch::maybe_quiet() {
+  const std::uint64_t spell = schedule_.quiet();
+  if (spell == 0) return;
+  turn_ = 0;
+  // Re-key the open records still worth a pop under the new weights.
+  for (std::size_t i = 0; i < schedule_.heaps(); ++i) {
+    OpenHeap& open = heap(i);
+    const double w = schedule_.weight(i);
+    std::vector<OpenEntry> keep;
+    if (schedule_.live(i)) keep.reserve(open.size());
+    for (; !open.empty(); open.pop()) {
+      OpenEntry e = open.top();
+      const NodeInfo& node = space_.node(StateId(e.id));
+      if (!schedule_.live(i) || node.closed || node.dead || node.g + node.h >= upper_bound_ - 1e-9) continue;
+      e.primary = node.g + w * node.h;
+      keep.push_back(e);
+    }
+    open = OpenHeap(OpenCompare{}, std::move(keep));
+  }
+  if (!options_.progress) return;
+  std::ostringstream line;
+  line.precision(4);
+  line << "[bound] weighted A* found nothing cheaper in " << spell << " pops: ";
+  if (schedule_.stopped()) {
+    line << "it stops; every pop is of least g + h";
+    options_.progress(line.str());
+    return;
+  }
+  line << "weights";
+  for (std::size_t i = 0; i < schedule_.heaps(); ++i) line << ' ' << schedule_.weight(i);
+  if (!options_.share) line << ", " << schedule_.f_share() << " pops of least g + h a round";
+  options_.progress(line.str());
 }
 
 void BestFirstSearch::announce_bound(const char* why) {
@@ -69,10 +121,12 @@ void BestFirstSearch::announce_bound(const char* why) {
   announced_at_ = elapsed();
 }
 
-void BestFirstSearch::offer_plan(double cost) {
+void BestFirstSearch::offer_plan(double cost, double end_time) {
   if (cost >= best_g_) return;
   best_g_ = cost;
   upper_bound_ = cost;  // states that cannot beat it are cut from now on
+  if (options_.share) options_.share->offer(cost);  // by the prover too (bounded_pair.h)
+  schedule_.found_plan(end_time / options_.dt);  // [WeightSchedule]: not quiet
   if (++stats_.plans_found == 1) {
     stats_.first_plan_cost = cost;
     stats_.first_plan_seconds = elapsed();
@@ -86,12 +140,16 @@ void BestFirstSearch::bounded_goal(StateId id, const core::State& s) {
   if (g >= best_g_) return;
   best_goal_ = id;
   best_goal_state_ = s;
-  offer_plan(g);
+  offer_plan(g, s.time);
 }
 
 bool BestFirstSearch::bound_holds() {
   const double before = lower_;
   lower_ = std::max(lower_, std::min(best_g_, least_open_f()));
+  if (BoundShare* share = options_.share) {  // the prover's bound (bounded_pair.h)
+    lower_ = std::max(lower_, std::min(best_g_, share->proven.load()));
+    if (share->over.load()) return true;
+  }
   stats_.last_f = lower_;
   if (!found()) return false;
   if (best_g_ <= lower_ + 1e-9) return true;  // C = L: optimal

@@ -2,6 +2,7 @@
 
 #include "planner/search/anytime.h"
 #include "planner/search/best_first.h"
+#include "planner/search/bounded_pair.h"
 #include "planner/search/hda.h"
 
 namespace pddl::planner {
@@ -20,7 +21,8 @@ const char* to_string(SearchStatus s) {
 
 SearchResult search(const core::Task& task, core::Simulator& sim, const TaskFacts& facts, Heuristic& heuristic,
                     const SearchOptions& options) {
-  // --bound: one bounded search, which is anytime by itself (best_first.h).
+  // --bound: one bounded search, which is anytime by itself (best_first.h);
+  // with --threads, its plan finder and its prover on two threads.
   const bool bounded = options.bound >= 0.0 && options.mode != SearchMode::SATISFICING;
   // --threads: HDA*, which needs a heuristic for each thread and
   // non-negative increments (hda.h); else serial.
@@ -32,6 +34,9 @@ SearchResult search(const core::Task& task, core::Simulator& sim, const TaskFact
   if (options.threads > 1 && options.mode != SearchMode::SATISFICING && !bounded && options.make_heuristic &&
       facts.metric_nonnegative) {
     return hda_search(task, sim, facts, heuristic, options);
+  }
+  if (bounded && options.threads > 1 && options.make_heuristic && facts.metric_nonnegative) {
+    return bounded_pair_search(task, sim, facts, heuristic, options);
   }
   if (bounded) return bounded_search(task, sim, facts, heuristic, options);
   if (options.mode == SearchMode::ANYTIME) return anytime_search(task, sim, facts, heuristic, options);

@@ -28,6 +28,7 @@ enum class SearchStatus : std::uint8_t {
 };
 
 struct SearchResult;
+struct BoundShare;
 
 struct SearchOptions {
   SearchMode mode = SearchMode::OPTIMAL;
@@ -46,10 +47,14 @@ struct SearchOptions {
   // stops at the first plan of cost C <= (1 + W) L; ANYTIME goes on
   // improving C and L, and ends when C = L (optimal) or at the limits.
   double bound = -1.0;
+  // --bound: weighted A*'s shortest quiet spell, in its own pops, before its
+  // weight falls and the proof's share grows (weight_schedule.h).
+  std::uint64_t quiet_pops = 1 << 16;
   // --threads N: hash-distributed A* on N threads (hda.h) for OPTIMAL and
-  // ANYTIME (which then has no greedy first plan). Each thread but the
-  // first gets its own heuristic from make_heuristic; without it, or when
-  // the metric is not proven non-decreasing, the search is serial.
+  // ANYTIME (which then has no greedy first plan); with --bound, one thread
+  // looks for plans and one proves the bound (bounded_pair.h). Each thread
+  // but the first gets its own heuristic from make_heuristic; without it,
+  // or when the metric is not proven non-decreasing, the search is serial.
   int threads = 1;
   std::function<std::unique_ptr<Heuristic>()> make_heuristic;
   // planner-mpi: the hash-distributed search over MPI ranks
@@ -82,6 +87,9 @@ struct SearchOptions {
   // one atomic load): a status stops the search at its next step. Called at
   // every step, so it must be cheap. nullptr = none.
   std::function<std::optional<SearchStatus>()> stop;
+  // --bound with --threads 2 (bounded_pair.h): what the plan finder and the
+  // prover tell each other; nullptr for every other search.
+  BoundShare* share = nullptr;
 };
 
 const char* to_string(SearchStatus s);

@@ -61,5 +61,23 @@ TEST(RoverThreads, TwoThreadsPrintAnOptimalPlanThatHolds) {
   EXPECT_NE(e.find("plan valid"), std::string::npos) << e;
 }
 
+TEST(RoverBound, OnTwoThreadsTheProverEndsAtTheOptimum) {
+  // --bound --threads 2 (bounded_pair.h): weighted A* and A* below its
+  // plans; the anytime reading ends when one of them proves the optimum.
+  RunOptions opt = rover_run();
+  opt.search.bound = 0.1;
+  opt.search.threads = 2;
+  std::ostringstream out, err;
+  ASSERT_EQ(run(opt, out, err), 0) << err.str();
+  const std::string e = err.str();
+  EXPECT_NE(e.find("A* proving the bound on a second thread"), std::string::npos) << e;
+  EXPECT_NE(e.find("2 threads, weighted A* and A*"), std::string::npos) << e;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(e, m, std::regex(R"(\[search\] cost ([0-9.]+), lower bound ([0-9.]+), gap 0% \(optimal\))")))
+      << e;
+  EXPECT_NEAR(std::stod(m[1]), kOptimum, 6e-3);  // printed to 6 significant digits
+  EXPECT_NE(e.find("plan valid"), std::string::npos) << e;
+}
+
 }  // namespace
 }  // namespace pddl::planner
