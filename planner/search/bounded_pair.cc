@@ -20,17 +20,9 @@ bool is_stop(SearchStatus s) {
 }
 
 // The finder's statistics with the prover's counts added.
-void add_counts(SearchStatistics& total, const SearchStatistics& prover) {
+void add_prover(SearchStatistics& total, const SearchStatistics& prover) {
   total.expanded_by_thread = {total.expanded, prover.expanded};
-  total.expanded += prover.expanded;
-  total.generated += prover.generated;
-  total.evaluated += prover.evaluated;
-  total.dominated += prover.dominated;
-  total.dead_ends += prover.dead_ends;
-  total.reopened_stale += prover.reopened_stale;
-  total.stored_states += prover.stored_states;
-  total.registry_bytes += prover.registry_bytes;
-  total.omission_probability += prover.omission_probability;
+  add_counts(total, prover);
   total.peak_rss_kb = std::max(total.peak_rss_kb, prover.peak_rss_kb);  // the process's either way
   total.threads = 2;
 }
@@ -57,7 +49,7 @@ SearchResult merged(SearchResult found, const SearchResult& proof, const BoundSh
              is_stop(proof.status)) {
     found.status = proof.status;  // the finder stopped because the prover did
   }
-  add_counts(found.stats, proof.stats);
+  add_prover(found.stats, proof.stats);
   found.stats.search_seconds = std::max(finder.search_seconds, proof.stats.search_seconds);
   return found;
 }

@@ -25,16 +25,7 @@ SearchStatistics summed(const std::vector<SearchResult>& results) {
     const SearchStatistics& s = results[t].stats;
     for (const auto& [count, why] : s.prune_reasons) reasons[why] += count;
     total.expanded_by_thread.push_back(s.expanded);
-    if (t == 0) continue;
-    total.expanded += s.expanded;
-    total.generated += s.generated;
-    total.evaluated += s.evaluated;
-    total.dominated += s.dominated;
-    total.dead_ends += s.dead_ends;
-    total.reopened_stale += s.reopened_stale;
-    total.stored_states += s.stored_states;
-    total.registry_bytes += s.registry_bytes;
-    total.omission_probability += s.omission_probability;
+    if (t > 0) add_counts(total, s);
   }
   total.prune_reasons.clear();
   for (const auto& [why, count] : reasons) total.prune_reasons.emplace_back(count, why);

@@ -19,6 +19,18 @@ const char* to_string(SearchStatus s) {
   return "?";
 }
 
+void add_counts(SearchStatistics& total, const SearchStatistics& more) {
+  total.expanded += more.expanded;
+  total.generated += more.generated;
+  total.evaluated += more.evaluated;
+  total.dominated += more.dominated;
+  total.dead_ends += more.dead_ends;
+  total.reopened_stale += more.reopened_stale;
+  total.stored_states += more.stored_states;
+  total.registry_bytes += more.registry_bytes;
+  total.omission_probability += more.omission_probability;
+}
+
 SearchResult search(const core::Task& task, core::Simulator& sim, const TaskFacts& facts, Heuristic& heuristic,
                     const SearchOptions& options) {
   // --bound: one bounded search, which is anytime by itself (best_first.h);

@@ -145,6 +145,11 @@ struct SearchResult {
   SearchStatistics stats;
 };
 
+// Adds `more`'s counts (expanded, generated, ..., stored states and their
+// bytes) to `total`: the searches that run on several threads (hda.h,
+// bounded_pair.h) report sums.
+void add_counts(SearchStatistics& total, const SearchStatistics& more);
+
 // `facts` (analysis/task_facts.h) decide dominance and time shift; the
 // heuristic must have been made from the same facts.
 SearchResult search(const core::Task& task, core::Simulator& sim, const TaskFacts& facts, Heuristic& heuristic,

@@ -11,6 +11,14 @@ void pop(WeightSchedule& s, int n) {
   for (int i = 0; i < n; ++i) s.popped();
 }
 
+// Not quiet after n - 1 more pops; quiet, for a spell of n, after n.
+void expect_quiet_after(WeightSchedule& s, int n) {
+  pop(s, n - 1);
+  EXPECT_EQ(s.quiet(), 0u) << "after " << n - 1 << " pops";
+  s.popped();
+  EXPECT_EQ(s.quiet(), static_cast<std::uint64_t>(n));
+}
+
 TEST(WeightSchedule, RunsTwoWeightsGreedierThanTheBoundAsks) {
   const WeightSchedule small(0.05, 1, 16);
   ASSERT_EQ(small.heaps(), 2u);
@@ -51,30 +59,20 @@ TEST(WeightSchedule, APlanEndsTheQuietSpell) {
   s.found_plan(0);
   pop(s, 39);
   s.found_plan(0);  // at 79: the spell starts again, and must now last 79
-  pop(s, 78);
-  EXPECT_EQ(s.quiet(), 0u);
-  s.popped();
-  EXPECT_EQ(s.quiet(), 79u);
+  expect_quiet_after(s, 79);
 }
 
 TEST(WeightSchedule, TheShortestSpellIsQuietPops) {
   WeightSchedule s(0.05, 1, 16);
   s.found_plan(0);  // at 0 pops
-  pop(s, 15);
-  EXPECT_EQ(s.quiet(), 0u);
-  s.popped();
-  EXPECT_EQ(s.quiet(), 16u);
+  expect_quiet_after(s, 16);
 }
 
 TEST(WeightSchedule, ALongerPlanGivesALongerSpell) {
   // 10 ticks: at least 10 * kPopsPerTick pops without a cheaper plan.
   WeightSchedule s(0.05, 1, 16);
   s.found_plan(10);
-  const int floor = static_cast<int>(10 * WeightSchedule::kPopsPerTick);
-  pop(s, floor - 1);
-  EXPECT_EQ(s.quiet(), 0u);
-  s.popped();
-  EXPECT_EQ(s.quiet(), static_cast<std::uint64_t>(floor));
+  expect_quiet_after(s, static_cast<int>(10 * WeightSchedule::kPopsPerTick));
 }
 
 TEST(WeightSchedule, RetiresEachWeightBelowTheLeastWeight) {
