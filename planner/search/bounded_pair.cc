@@ -90,15 +90,26 @@ SearchResult bounded_pair_search(const core::Task& task, core::Simulator& sim, c
     prover.join();
     throw;
   }
-  share.over.store(true);
+  const bool finder_ended_it = !share.over.exchange(true);
   prover.join();
   if (error) std::rethrow_exception(error);
   if (options.progress) {
     std::ostringstream line;
     line.precision(8);
-    line << "[bound] the prover's A* ended (" << to_string(proof.status) << ") after " << proof.stats.expanded
-         << " expansions and " << proof.stats.search_seconds << " s, its bound " << share.proven.load()
-         << (share.incumbent_optimal.load() ? ": the best plan is optimal" : "");
+    line << "[bound] the prover's A* ";
+    if (proof.status == SearchStatus::SOLVED) {
+      line << "found the optimum";
+    } else if (share.incumbent_optimal.load()) {
+      line << "reached the best plan's cost: it is optimal";
+    } else if (is_stop(proof.status)) {
+      line << "stopped (" << to_string(proof.status) << ")";
+    } else if (finder_ended_it) {
+      line << "stopped when the finder ended";
+    } else {
+      line << "found no plan within the horizon";
+    }
+    line << ", after " << proof.stats.expanded << " expansions and " << proof.stats.search_seconds
+         << " s; its bound " << share.proven.load();
     options.progress(line.str());
   }
   return merged(std::move(found), proof, share, heuristic.admissible() && options.precision == 0.0);
