@@ -8,7 +8,7 @@ add_library(pddl_planner_search
   best_first.cc
   best_first_bound.cc
   anytime.cc
-  bounded_pair.cc
+  bounded/bounded_pair.cc
   hda_worker.cc
   owner_worker.cc
   hda.cc

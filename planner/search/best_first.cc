@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "planner/search/bound_share.h"
+#include "planner/search/bounded/bound_share.h"
 
 namespace pddl::planner {
 

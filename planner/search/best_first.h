@@ -30,7 +30,7 @@
 #include <vector>
 
 #include "planner/search/search_engine.h"
-#include "planner/search/weight_schedule.h"
+#include "planner/search/bounded/weight_schedule.h"
 
 namespace pddl::planner {
 

@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "planner/search/best_first.h"
-#include "planner/search/bound_share.h"
+#include "planner/search/bounded/bound_share.h"
 
 namespace pddl::planner {
 

@@ -2,7 +2,7 @@
 
 #include "planner/search/anytime.h"
 #include "planner/search/best_first.h"
-#include "planner/search/bounded_pair.h"
+#include "planner/search/bounded/bounded_pair.h"
 #include "planner/search/hda.h"
 
 namespace pddl::planner {

@@ -1,6 +1,6 @@
 // [WeightSchedule] (weight_schedule.h): the weight bounded search starts
 // with, when weighted A* counts as quiet, and what changes then.
-#include "planner/search/weight_schedule.h"
+#include "planner/search/bounded/weight_schedule.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "planner/search/bounded_pair.h"
+#include "planner/search/bounded/bounded_pair.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +9,7 @@
 
 #include "planner/search/anytime.h"
 #include "planner/search/best_first.h"
-#include "planner/search/bound_share.h"
+#include "planner/search/bounded/bound_share.h"
 
 namespace pddl::planner {
 
