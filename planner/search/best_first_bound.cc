@@ -58,8 +58,7 @@ std::int32_t BestFirstSearch::pop_bounded() {
   // A round: the schedule's share of pops of least g + h (none before the
   // first plan), then one from each live weighted heap.
   if (found()) maybe_quiet();
-  std::size_t live = 0;
-  for (std::size_t i = 0; i < schedule_.heaps(); ++i) live += schedule_.live(i) ? 1 : 0;
+  const std::size_t live = schedule_.live_heaps();
   const std::uint32_t share = found() ? schedule_.f_share() : 0;
   const std::uint32_t round = share + static_cast<std::uint32_t>(live);
   const std::uint32_t at = round == 0 ? 0 : turn_++ % round;

@@ -13,10 +13,6 @@ namespace pddl::planner {
 
 namespace {
 
-bool is_stop(SearchStatus s) {
-  return s == SearchStatus::TIME_LIMIT || s == SearchStatus::MEMORY_LIMIT || s == SearchStatus::INTERRUPTED;
-}
-
 // The threads' statistics, summed (the process-wide ones taken once).
 SearchStatistics summed(const std::vector<SearchResult>& results) {
   SearchStatistics total = results.front().stats;

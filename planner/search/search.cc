@@ -19,6 +19,10 @@ const char* to_string(SearchStatus s) {
   return "?";
 }
 
+bool is_stop(SearchStatus s) {
+  return s == SearchStatus::TIME_LIMIT || s == SearchStatus::MEMORY_LIMIT || s == SearchStatus::INTERRUPTED;
+}
+
 void add_counts(SearchStatistics& total, const SearchStatistics& more) {
   total.expanded += more.expanded;
   total.generated += more.generated;

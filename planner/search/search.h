@@ -93,6 +93,8 @@ struct SearchOptions {
 };
 
 const char* to_string(SearchStatus s);
+// A limit or a signal ended the search (time, memory, interrupted).
+bool is_stop(SearchStatus s);
 
 // One element of the plan, at the decision instant `time`.
 struct PlanStep {

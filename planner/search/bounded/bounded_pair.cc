@@ -15,10 +15,6 @@ namespace pddl::planner {
 
 namespace {
 
-bool is_stop(SearchStatus s) {
-  return s == SearchStatus::TIME_LIMIT || s == SearchStatus::MEMORY_LIMIT || s == SearchStatus::INTERRUPTED;
-}
-
 // The finder's statistics with the prover's counts added.
 void add_prover(SearchStatistics& total, const SearchStatistics& prover) {
   total.expanded_by_thread = {total.expanded, prover.expanded};

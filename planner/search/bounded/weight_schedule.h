@@ -42,15 +42,16 @@ class WeightSchedule {
     weights_.push_back(1.0 + std::max(2.0 * bound, 0.1));
     const double greedier = 1.0 + std::max(2.0 * bound, 0.3);
     if (greedier > weights_.front()) weights_.push_back(greedier);
+    live_ = weights_.size();
   }
 
   // The weighted heaps, each with its weight (1: retired).
   std::size_t heaps() const { return weights_.size(); }
   double weight(std::size_t heap) const { return weights_[heap]; }
   bool live(std::size_t heap) const { return weights_[heap] > 1.0; }
-  bool stopped() const {
-    return std::none_of(weights_.begin(), weights_.end(), [](double w) { return w > 1.0; });
-  }
+  // How many heaps are live (counted when the weights change, not at each pop).
+  std::size_t live_heaps() const { return live_; }
+  bool stopped() const { return live_ == 0; }
   // Pops of g + h for each round of pops of the live weighted heaps.
   std::uint32_t f_share() const { return f_share_; }
   std::uint64_t pops() const { return pops_; }
@@ -70,15 +71,18 @@ class WeightSchedule {
     const std::uint64_t spell = pops_ - mark_;
     mark_ = pops_;
     f_share_ *= 2;
+    live_ = 0;
     for (double& w : weights_) {
       w = 1.0 + (w - 1.0) / 2;
       if (w < 1.0 + kLeastWeight) w = 1.0;
+      live_ += w > 1.0 ? 1 : 0;
     }
     return spell;
   }
 
  private:
   std::vector<double> weights_;
+  std::size_t live_ = 0;
   std::uint32_t f_share_;
   std::uint64_t quiet_pops_;
   std::uint64_t floor_;  // the shortest quiet spell after the last plan
