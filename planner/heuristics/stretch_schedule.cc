@@ -24,6 +24,11 @@ constexpr double kTableBudget = 1 << 26;  // doubles (512 MB)
 // Inner steps of fill_table(): contiguous passes of a min and an add (the
 // 50 m rover: 256 cells a stretch, 2 layers, about 6.4 * 10^9 in 10 s).
 constexpr double kFillBudget = 8e9;
+// The finer cells alone may take twice that (one layer): on the 100 m rover
+// (3,001 instants, 10,000 cm) 256 cells a stretch instead of 128, about
+// 1.3 * 10^10 steps. More layers beyond kFillBudget were not worth their
+// time (the 50 m rover: 5 layers instead of 2, the same bound at the start).
+constexpr double kCellFillBudget = 1.6e10;
 // Instants of the lattice as the table's rows, up to this many.
 constexpr std::size_t kMaxInstantRows = 1 << 14;
 // A located event may leave a time a hair past the instant a bound says.
@@ -89,8 +94,9 @@ void StretchSchedule::size_table(std::size_t rows, int max_resets, double max_pr
   for (;; cells /= 2) {
     const double progress = std::ceil(max_progress / (gain_ / static_cast<double>(cells))) + 2.0;
     const double entries = static_cast<double>(rows) * progress;
-    layers = std::min({want, std::floor(kTableBudget / entries),
-                       std::floor(kFillBudget / (entries * static_cast<double>(cells)))});
+    const double fill = entries * static_cast<double>(cells);
+    layers = std::min({want, std::floor(kTableBudget / entries), std::floor(kCellFillBudget / fill)});
+    if (layers >= 1.0) layers = std::max(1.0, std::min(layers, std::floor(kFillBudget / fill)));
     if (layers >= 1.0 || cells / 2 < kMinCellsPerStretch) break;
   }
   layers_ = static_cast<std::size_t>(std::max(1.0, layers));

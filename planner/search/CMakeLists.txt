@@ -9,6 +9,7 @@ add_library(pddl_planner_search
   best_first_bound.cc
   anytime.cc
   bounded/bounded_pair.cc
+  bounded/beam.cc
   hda_worker.cc
   owner_worker.cc
   hda.cc

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "planner/search/best_first.h"
+#include "planner/search/bounded/beam.h"
 #include "planner/search/bounded/bound_share.h"
 
 namespace pddl::planner {
@@ -23,19 +24,37 @@ void announce(const SearchOptions& o, const std::string& line) {
   if (o.progress) o.progress(line);
 }
 
-// Greedy best-first search for a first plan, within `seconds`.
-std::optional<SearchResult> first_plan(const core::Task& task, core::Simulator& sim, const TaskFacts& facts,
-                                       Heuristic& heuristic, const SearchOptions& options, double seconds) {
-  SearchOptions greedy = options;
-  greedy.mode = SearchMode::SATISFICING;
-  greedy.time_limit = seconds;
-  if (BoundShare* share = options.share) {  // bounded_pair.h: greedy search proves nothing, but stops with the pair
-    greedy.share = nullptr;
-    greedy.stop = [share, outer = options.stop]() -> std::optional<SearchStatus> {
+// The options for a search inside the bounded one that proves nothing
+// (greedy, beams): with a second thread (bounded_pair.h) it stops when the
+// pair does, but does not act as the pair's finder or prover.
+SearchOptions without_share(const SearchOptions& options) {
+  SearchOptions o = options;
+  if (BoundShare* share = options.share) {
+    o.share = nullptr;
+    o.stop = [share, outer = options.stop]() -> std::optional<SearchStatus> {
       if (share->over.load()) return SearchStatus::INTERRUPTED;
       return outer ? outer() : std::nullopt;
     };
   }
+  return o;
+}
+
+// The work of a search that ran inside the bounded one (greedy, beams):
+// its counts, not its store (freed when it ended).
+void add_searched_counts(SearchStatistics& total, const SearchStatistics& more) {
+  total.expanded += more.expanded;
+  total.generated += more.generated;
+  total.evaluated += more.evaluated;
+  total.dominated += more.dominated;
+  total.dead_ends += more.dead_ends;
+}
+
+// Greedy best-first search for a first plan, within `seconds`.
+std::optional<SearchResult> first_plan(const core::Task& task, core::Simulator& sim, const TaskFacts& facts,
+                                       Heuristic& heuristic, const SearchOptions& options, double seconds) {
+  SearchOptions greedy = without_share(options);
+  greedy.mode = SearchMode::SATISFICING;
+  greedy.time_limit = seconds;
   BestFirstSearch gbfs(task, sim, facts, heuristic, greedy);
   SearchResult r = gbfs.run();
   if (r.status != SearchStatus::SOLVED) return std::nullopt;
@@ -48,7 +67,6 @@ double switch_time(const SearchOptions& o) {
   return std::isfinite(o.time_limit) ? std::min(o.greedy_after, o.time_limit / 10) : o.greedy_after;
 }
 
-// The greedy plan as the result, with what the other search proved and did.
 // The greedy first-plan search's time: at most half of what is left, and at
 // most kGreedyShare times the wait before it: where greedy search wanders
 // (the lander: no plan in 26 s, where A* proves the optimum in 1.5 s), the
@@ -58,22 +76,6 @@ double greedy_budget(const SearchOptions& o, double elapsed) {
   return std::isfinite(o.time_limit) ? std::min(cap, (o.time_limit - elapsed) / 2) : cap;
 }
 
-SearchResult with_first_plan(const SearchResult& plan, const SearchResult& searched, double lower, bool sound,
-                             double found_at, double seconds) {
-  SearchResult best = plan;
-  best.lower_bound = std::min(lower, best.cost);
-  best.optimal = sound && best.lower_bound >= best.cost - 1e-9;
-  if (!sound) best.lower_bound = std::numeric_limits<double>::quiet_NaN();
-  best.stats = searched.stats;
-  best.stats.expanded += plan.stats.expanded;
-  best.stats.generated += plan.stats.generated;
-  best.stats.evaluated += plan.stats.evaluated;
-  best.stats.first_plan_cost = plan.cost;
-  best.stats.first_plan_seconds = found_at;
-  best.stats.search_seconds = seconds;
-  return best;
-}
-
 }  // namespace
 
 SearchResult bounded_search(const core::Task& task, core::Simulator& sim, const TaskFacts& facts,
@@ -81,28 +83,38 @@ SearchResult bounded_search(const core::Task& task, core::Simulator& sim, const 
   const Clock::time_point start = Clock::now();
   BestFirstSearch engine(task, sim, facts, heuristic, options);
   engine.begin();
+  // [BeamPlans]: a step of the beams after each of the engine's.
+  BeamPlans beams(task, sim, facts, heuristic, without_share(options));
   std::optional<SearchResult> greedy;
-  double found_at = std::numeric_limits<double>::quiet_NaN();
   bool tried = false;
   while (engine.advance() == SearchEngine::Step::CONTINUE) {
+    if (beams.advance(engine.incumbent())) engine.offer_plan(beams.best()->cost, beams.best()->end_time);
     if (tried || engine.found() || since(start) < switch_time(options)) continue;
     tried = true;
     const double left = greedy_budget(options, since(start));
     announce(options, "[bound] no plan yet after " + std::to_string(since(start)) +
                           " s: greedy best-first search for a first plan");
     greedy = first_plan(task, sim, facts, heuristic, options, left);
-    if (!greedy) continue;
-    found_at = since(start);
-    engine.offer_plan(greedy->cost, greedy->end_time);
+    if (greedy) engine.offer_plan(greedy->cost, greedy->end_time);
   }
   SearchResult r = engine.end();
-  if (!greedy || r.status == SearchStatus::SOLVED) return r;  // its own plan, or none at all
+  add_searched_counts(r.stats, beams.counts());
+  if (greedy) add_searched_counts(r.stats, greedy->stats);
+  // The cheapest plan found outside the engine, when the engine has none cheaper.
+  const std::optional<SearchResult>* offered = &greedy;
+  if (beams.best() && (!greedy || beams.best()->cost < greedy->cost)) offered = &beams.best();
+  if (!*offered || r.status == SearchStatus::SOLVED) return r;  // its own plan, or none at all
   const bool sound = heuristic.admissible() && options.precision == 0.0;
-  SearchResult best = with_first_plan(*greedy, r, engine.open_bound(), sound, found_at, since(start));
+  SearchResult best = **offered;
+  best.lower_bound = sound ? std::min(engine.open_bound(), best.cost) : std::numeric_limits<double>::quiet_NaN();
+  best.optimal = sound && best.lower_bound >= best.cost - 1e-9;
+  best.stats = r.stats;  // the first plan's cost and time too: the engine was offered every plan
+  best.stats.search_seconds = since(start);
   std::ostringstream line;
   line.precision(8);
-  line << "[bound] " << (best.optimal ? "optimal" : "best plan") << ": the greedy plan, cost " << best.cost
-       << ", lower bound " << best.lower_bound;
+  line << "[bound] " << (best.optimal ? "optimal" : "best plan") << ": the "
+       << (offered == &greedy ? "greedy" : "beam's") << " plan, cost " << best.cost << ", lower bound "
+       << best.lower_bound;
   announce(options, line.str());
   return best;
 }

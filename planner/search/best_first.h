@@ -50,6 +50,8 @@ class BestFirstSearch final : public SearchEngine {
   void offer_plan(double cost, double end_time);
   // A plan is known: popped here, or offered.
   bool found() const { return std::isfinite(best_g_); }
+  // Bounded: the cheapest plan's cost (+inf when none).
+  double incumbent() const { return best_g_; }
 
  private:
   struct OpenEntry {

@@ -39,11 +39,15 @@ class WeightSchedule {
   // thread proves the bound, bounded_pair.h).
   WeightSchedule(double bound, std::uint32_t f_share, std::uint64_t quiet_pops)
       : f_share_(f_share), quiet_pops_(std::max<std::uint64_t>(quiet_pops, 1)), floor_(quiet_pops_) {
-    weights_.push_back(1.0 + std::max(2.0 * bound, 0.1));
+    weights_.push_back(first_weight(bound));
     const double greedier = 1.0 + std::max(2.0 * bound, 0.3);
     if (greedier > weights_.front()) weights_.push_back(greedier);
     live_ = weights_.size();
   }
+
+  // The first heap's weight at the start, 1 + max(2 w, 0.1); the beams of
+  // the bounded search rank their layers with it too (beam.h).
+  static double first_weight(double bound) { return 1.0 + std::max(2.0 * bound, 0.1); }
 
   // The weighted heaps, each with its weight (1: retired).
   std::size_t heaps() const { return weights_.size(); }
