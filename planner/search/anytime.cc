@@ -83,12 +83,23 @@ SearchResult bounded_search(const core::Task& task, core::Simulator& sim, const 
   const Clock::time_point start = Clock::now();
   BestFirstSearch engine(task, sim, facts, heuristic, options);
   engine.begin();
-  // [BeamPlans]: a step of the beams after each of the engine's.
+  // [BeamPlans]: a step of the beams after one of the engine's, as long as
+  // the beams have not taken more time than the engine (a beam's states may
+  // be dearer to expand: on lg-process--nyx, one step for one, the engine
+  // got a quarter of the expansions it makes alone).
   BeamPlans beams(task, sim, facts, heuristic, without_share(options));
+  Clock::duration engine_time{}, beam_time{};
   std::optional<SearchResult> greedy;
   bool tried = false;
-  while (engine.advance() == SearchEngine::Step::CONTINUE) {
-    if (beams.advance(engine.incumbent())) engine.offer_plan(beams.best()->cost, beams.best()->end_time);
+  for (;;) {
+    const Clock::time_point t0 = Clock::now();
+    if (engine.advance() != SearchEngine::Step::CONTINUE) break;
+    const Clock::time_point t1 = Clock::now();
+    engine_time += t1 - t0;
+    if (!beams.done() && beam_time <= engine_time) {
+      if (beams.advance(engine.incumbent())) engine.offer_plan(beams.best()->cost, beams.best()->end_time);
+      beam_time += Clock::now() - t1;
+    }
     if (tried || engine.found() || since(start) < switch_time(options)) continue;
     tried = true;
     const double left = greedy_budget(options, since(start));
