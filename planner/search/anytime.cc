@@ -39,16 +39,6 @@ SearchOptions without_share(const SearchOptions& options) {
   return o;
 }
 
-// The work of a search that ran inside the bounded one (greedy, beams):
-// its counts, not its store (freed when it ended).
-void add_searched_counts(SearchStatistics& total, const SearchStatistics& more) {
-  total.expanded += more.expanded;
-  total.generated += more.generated;
-  total.evaluated += more.evaluated;
-  total.dominated += more.dominated;
-  total.dead_ends += more.dead_ends;
-}
-
 // Greedy best-first search for a first plan, within `seconds`.
 std::optional<SearchResult> first_plan(const core::Task& task, core::Simulator& sim, const TaskFacts& facts,
                                        Heuristic& heuristic, const SearchOptions& options, double seconds) {
@@ -109,8 +99,8 @@ SearchResult bounded_search(const core::Task& task, core::Simulator& sim, const 
     if (greedy) engine.offer_plan(greedy->cost, greedy->end_time);
   }
   SearchResult r = engine.end();
-  add_searched_counts(r.stats, beams.counts());
-  if (greedy) add_searched_counts(r.stats, greedy->stats);
+  add_work(r.stats, beams.counts());
+  if (greedy) add_work(r.stats, greedy->stats);
   // The cheapest plan found outside the engine, when the engine has none cheaper.
   const std::optional<SearchResult>* offered = &greedy;
   if (beams.best() && (!greedy || beams.best()->cost < greedy->cost)) offered = &beams.best();

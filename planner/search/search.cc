@@ -23,13 +23,17 @@ bool is_stop(SearchStatus s) {
   return s == SearchStatus::TIME_LIMIT || s == SearchStatus::MEMORY_LIMIT || s == SearchStatus::INTERRUPTED;
 }
 
-void add_counts(SearchStatistics& total, const SearchStatistics& more) {
+void add_work(SearchStatistics& total, const SearchStatistics& more) {
   total.expanded += more.expanded;
   total.generated += more.generated;
   total.evaluated += more.evaluated;
   total.dominated += more.dominated;
   total.dead_ends += more.dead_ends;
   total.reopened_stale += more.reopened_stale;
+}
+
+void add_counts(SearchStatistics& total, const SearchStatistics& more) {
+  add_work(total, more);
   total.stored_states += more.stored_states;
   total.registry_bytes += more.registry_bytes;
   total.omission_probability += more.omission_probability;

@@ -151,6 +151,9 @@ struct SearchResult {
 // bytes) to `total`: the searches that run on several threads (hda.h,
 // bounded_pair.h) report sums.
 void add_counts(SearchStatistics& total, const SearchStatistics& more);
+// The same without the stores: for a search that ran inside another and
+// freed its store when it ended (greedy first plans, beams).
+void add_work(SearchStatistics& total, const SearchStatistics& more);
 
 // `facts` (analysis/task_facts.h) decide dominance and time shift; the
 // heuristic must have been made from the same facts.

@@ -95,10 +95,6 @@ void BeamSearch::finish(bool /*stopped*/) {
   report_progress(true);
 }
 
-}  // namespace pddl::planner
-
-namespace pddl::planner {
-
 BeamPlans::BeamPlans(const core::Task& task, core::Simulator& sim, const TaskFacts& facts, Heuristic& heuristic,
                      const SearchOptions& options)
     : task_(task), sim_(sim), facts_(facts), heuristic_(heuristic), options_(options), say_(options.progress),
@@ -128,11 +124,7 @@ bool BeamPlans::advance(double incumbent) {
   beam_.reset();  // its store is freed before the next one grows
   const bool cheaper = r.status == SearchStatus::SOLVED && r.cost < incumbent - 1e-9;
   if (cheaper && (!best_ || r.cost < best_->cost)) best_ = r;
-  counts_.expanded += r.stats.expanded;  // not the stores: each is freed before the next
-  counts_.generated += r.stats.generated;
-  counts_.evaluated += r.stats.evaluated;
-  counts_.dominated += r.stats.dominated;
-  counts_.dead_ends += r.stats.dead_ends;
+  add_work(counts_, r.stats);  // not the stores: each is freed before the next
   if (say_) {
     std::ostringstream line;
     line.precision(8);

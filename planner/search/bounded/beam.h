@@ -23,12 +23,13 @@
 // 16 and 1395.2 at 256).
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <functional>
-#include <string>
 #include <limits>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "planner/search/search_engine.h"
@@ -40,8 +41,9 @@ class BeamSearch final : public SearchEngine {
   BeamSearch(const core::Task& task, core::Simulator& sim, const TaskFacts& facts, Heuristic& heuristic,
              const SearchOptions& options, std::size_t width, double weight);
 
-  // States with g + h at or above this cannot beat a known plan: not kept.
-  void set_upper_bound(double cost) { upper_bound_ = cost; }
+  // A plan of this cost is known: states with g + h at or above it cannot
+  // beat it and are not kept (a bound above the present one changes nothing).
+  void set_upper_bound(double cost) { upper_bound_ = std::min(upper_bound_, cost); }
   // The layers done so far.
   std::size_t depth() const { return depth_; }
 
