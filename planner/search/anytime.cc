@@ -82,13 +82,16 @@ SearchResult bounded_search(const core::Task& task, core::Simulator& sim, const 
   std::optional<SearchResult> greedy;
   bool tried = false;
   for (;;) {
-    const Clock::time_point t0 = Clock::now();
+    const bool share_time = !beams.done();  // once the beams are done, no clock reads at each step
+    const Clock::time_point t0 = share_time ? Clock::now() : Clock::time_point{};
     if (engine.advance() != SearchEngine::Step::CONTINUE) break;
-    const Clock::time_point t1 = Clock::now();
-    engine_time += t1 - t0;
-    if (!beams.done() && beam_time <= engine_time) {
-      if (beams.advance(engine.incumbent())) engine.offer_plan(beams.best()->cost, beams.best()->end_time);
-      beam_time += Clock::now() - t1;
+    if (share_time) {
+      const Clock::time_point t1 = Clock::now();
+      engine_time += t1 - t0;
+      if (beam_time <= engine_time) {
+        if (beams.advance(engine.incumbent())) engine.offer_plan(beams.best()->cost, beams.best()->end_time);
+        beam_time += Clock::now() - t1;
+      }
     }
     if (tried || engine.found() || since(start) < switch_time(options)) continue;
     tried = true;
