@@ -4,8 +4,9 @@
 # memory, plan cost, plan duration and validity (our validator), with the
 # paper's UPMurphi figures and a blind uniform-cost search (whose cost must
 # equal A*'s: the known column) beside the base problem, and whether the outcome
-# agrees with problems/known-answers.tsv (ok, DIFFERS, or - when the table
-# has no row for the problem); then a scaling table
+# agrees with problems/known-answers.tsv (ok; above: a plan not proven
+# optimal that costs more than the known optimum; limit: stopped with no
+# plan; DIFFERS; or - when the table has no row); then a scaling table
 # (journey length against time and memory) and the machine it ran on.
 #
 #   bench/rover_family.sh [TIME_LIMIT=600]
@@ -98,7 +99,13 @@ for p in "$root"/problems/rover-problem.pddl "$root"/problems/rover-*.pddl; do
     IFS=$'\t' read -r _ want_rc want_cost _ _ <<<"$row"
     known=ok
     [ "$first_rc" = "$want_rc" ] || known=DIFFERS
-    if [ "$want_cost" != - ]; then
+    case $first_rc in 5|6) known=limit ;; esac  # stopped with no plan: no answer to compare
+    if [ "$want_cost" != - ] && [ "$(json_stat "$j" .optimal)" != true ] && [ "$first_rc" = 0 ]; then
+      # A plan not proven optimal (a limit, or --bound W > 0): it may cost
+      # more than the optimum ("above"), never less.
+      awk -v c="$(json_stat "$j" .cost)" -v e="$want_cost" 'BEGIN { exit !(c >= e * (1 - 1e-6)) }' &&
+        known=above || known=DIFFERS
+    elif [ "$want_cost" != - ]; then
       awk -v c="$(json_stat "$j" .cost)" -v e="$want_cost" \
         'BEGIN { d = c - e; if (d < 0) d = -d; exit !(d <= 1e-6 * e) }' || known=DIFFERS
     fi

@@ -313,7 +313,8 @@ int plan(const core::Task& task, const TaskFacts& facts, const RunOptions& opt, 
          std::ostream& out, std::ostream& err) {
   SearchOptions so = opt.search;
   so.mode = opt.satisficing ? SearchMode::SATISFICING : opt.optimal ? SearchMode::OPTIMAL : SearchMode::ANYTIME;
-  if (!opt.quiet) so.progress = [&err](const std::string& line) { err << line << '\n'; };
+  // One write a line: the threads' lines (the HDA* first plan's, bounded_pair.h's) do not interleave.
+  if (!opt.quiet) so.progress = [&err](const std::string& line) { err << (line + '\n'); };
   so.stop = []() -> std::optional<SearchStatus> {
     switch (core::stop_requested()) {
       case core::StopReason::NONE: return std::nullopt;

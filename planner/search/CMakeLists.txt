@@ -12,6 +12,7 @@ add_library(pddl_planner_search
   bounded/beam.cc
   hda_worker.cc
   owner_worker.cc
+  hda_first_plan.cc
   hda.cc
   search.cc
 )

@@ -39,7 +39,8 @@ SearchOptions without_share(const SearchOptions& options) {
   return o;
 }
 
-// Greedy best-first search for a first plan, within `seconds`.
+}  // namespace
+
 std::optional<SearchResult> first_plan(const core::Task& task, core::Simulator& sim, const TaskFacts& facts,
                                        Heuristic& heuristic, const SearchOptions& options, double seconds) {
   SearchOptions greedy = without_share(options);
@@ -51,22 +52,14 @@ std::optional<SearchResult> first_plan(const core::Task& task, core::Simulator& 
   return r;
 }
 
-// When the greedy search takes over: a tenth of the time limit, at most
-// greedy_after seconds.
 double switch_time(const SearchOptions& o) {
   return std::isfinite(o.time_limit) ? std::min(o.greedy_after, o.time_limit / 10) : o.greedy_after;
 }
 
-// The greedy first-plan search's time: at most half of what is left, and at
-// most kGreedyShare times the wait before it: where greedy search wanders
-// (the lander: no plan in 26 s, where A* proves the optimum in 1.5 s), the
-// main search must get the time back.
 double greedy_budget(const SearchOptions& o, double elapsed) {
   const double cap = kGreedyShare * std::max(switch_time(o), 1.0);
   return std::isfinite(o.time_limit) ? std::min(cap, (o.time_limit - elapsed) / 2) : cap;
 }
-
-}  // namespace
 
 SearchResult bounded_search(const core::Task& task, core::Simulator& sim, const TaskFacts& facts,
                             Heuristic& heuristic, const SearchOptions& options) {

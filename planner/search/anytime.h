@@ -11,9 +11,26 @@
 // result is the best plan found, with the proven lower bound beside it.
 #pragma once
 
+#include <optional>
+
 #include "planner/search/search.h"
 
 namespace pddl::planner {
+
+// The first-plan rescue, shared with the searches that run it beside their
+// own (hda.h [HdaFirstPlan]).
+// When the greedy search takes over: a tenth of the time limit, at most
+// greedy_after seconds.
+double switch_time(const SearchOptions& o);
+// The greedy first-plan search's time: at most half of what is left, and at
+// most kGreedyShare (10) times the wait before it: where greedy search
+// wanders (the lander: no plan in 26 s, where A* proves the optimum in
+// 1.5 s), the main search must get the time back.
+double greedy_budget(const SearchOptions& o, double elapsed);
+// Greedy best-first search for a first plan, within `seconds`; with a
+// BoundShare it stops when the pair does (bounded_pair.h).
+std::optional<SearchResult> first_plan(const core::Task& task, core::Simulator& sim, const TaskFacts& facts,
+                                       Heuristic& heuristic, const SearchOptions& options, double seconds);
 
 // --bound (best_first.h) with the same first-plan rescue: when the
 // weighted search has no plan after the same short while, greedy

@@ -9,8 +9,12 @@
 // most the optimum. The plan is read back across threads: each record
 // keeps its parent's thread beside its parent's id.
 //
-// The statistics are summed over the threads. It needs non-negative metric
-// increments (no branch and bound): search() checks the task's facts.
+// In the default (anytime) mode a greedy first plan is looked for beside
+// the workers and becomes their incumbent (hda_first_plan.h); a limit then
+// returns the cheapest plan known with a lower bound read off the stopped
+// workers. The statistics are summed over the threads. It needs
+// non-negative metric increments (no branch and bound): search() checks
+// the task's facts.
 #pragma once
 
 #include "planner/search/search.h"

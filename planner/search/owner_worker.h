@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "planner/search/astar_open.h"
@@ -33,6 +34,9 @@ class OwnerWorker : public SearchEngine {
     return static_cast<int>((hash >> 40) % static_cast<std::uint64_t>(workers));
   }
   const NodeInfo& record(std::int32_t id) const { return space_.node(StateId(id)); }
+  // The least f on the open list (stale entries included, so never above
+  // the least live one); infinity when it is empty.
+  double least_open_f() const { return open_.empty() ? std::numeric_limits<double>::infinity() : open_.top().f; }
   // The worker that holds record id's parent.
   std::int32_t parent_worker(std::int32_t id) const { return parent_worker_[static_cast<std::size_t>(id)]; }
 

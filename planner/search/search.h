@@ -51,7 +51,8 @@ struct SearchOptions {
   // weight falls and the proof's share grows (weight_schedule.h).
   std::uint64_t quiet_pops = 1 << 16;
   // --threads N: hash-distributed A* on N threads (hda.h) for OPTIMAL and
-  // ANYTIME (which then has no greedy first plan); with --bound, one thread
+  // ANYTIME (with its greedy first plan on a thread of its own,
+  // hda_first_plan.h); with --bound, one thread
   // looks for plans and one proves the bound (bounded_pair.h). Each thread
   // but the first gets its own heuristic from make_heuristic; without it,
   // or when the metric is not proven non-decreasing, the search is serial.

@@ -13,7 +13,8 @@ namespace pddl::planner::testing {
 namespace {
 
 SearchResult hda(const core::Task& task, const std::string& heuristic, double horizon, int threads,
-               bool compact = false, std::function<std::optional<SearchStatus>()> stop = nullptr) {
+               bool compact = false, std::function<std::optional<SearchStatus>()> stop = nullptr,
+               SearchMode mode = SearchMode::OPTIMAL) {
   core::Simulator sim(task);
   const TaskFacts facts = analyse_task(task, {horizon, true});
   const HeuristicOptions ho{1.0, horizon, true};
@@ -21,6 +22,8 @@ SearchResult hda(const core::Task& task, const std::string& heuristic, double ho
   SearchOptions so;
   so.horizon = horizon;
   so.threads = threads;
+  so.mode = mode;
+  so.greedy_after = 0.0;  // ANYTIME: the greedy first plan at once
   so.hash_compaction = compact;
   so.stop = std::move(stop);
   so.make_heuristic = [&] { return make_heuristic(heuristic, task, facts, ho); };
@@ -65,6 +68,23 @@ TEST_P(Hda, FindsTheSerialOptimumOnSeveralThreads) {
       EXPECT_GT(r.stats.expanded, 0) << what;
       EXPECT_GE(r.stats.generated, r.stats.expanded) << what;
     }
+  }
+}
+
+// [HdaFirstPlan] The default mode: the greedy first plan at once, beside
+// the workers, never below the optimum, and the optimum at the end (the
+// tasks whose increments may be negative run the serial anytime search).
+TEST_P(Hda, TheDefaultModeFindsTheOptimumWithAFirstPlanBeside) {
+  const Case& c = GetParam();
+  core::Task task = ground_or_fail(c.domain, c.problem);
+  const double optimum = Enumerator(task, 1.0, c.horizon, 3).solve();
+  for (int run = 0; run < 5; ++run) {  // which of the two is first varies
+    const SearchResult r = hda(task, "progress", c.horizon, 2, false, nullptr, SearchMode::ANYTIME);
+    ASSERT_EQ(r.status, SearchStatus::SOLVED) << c.name;
+    EXPECT_TRUE(r.optimal) << c.name;
+    EXPECT_NEAR(r.cost, optimum, 1e-6) << c.name;
+    EXPECT_NEAR(replayed_cost(task, r), r.cost, 1e-6) << c.name;
+    EXPECT_GE(r.stats.first_plan_cost, optimum - 1e-6) << c.name;
   }
 }
 
