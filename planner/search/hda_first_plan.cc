@@ -18,7 +18,15 @@ double since(std::chrono::steady_clock::time_point t) {
 HdaFirstPlan::HdaFirstPlan(HdaShared& shared, const core::Task& task, const core::Simulator& sim,
                            const TaskFacts& facts, const SearchOptions& options)
     : shared_(shared), start_(std::chrono::steady_clock::now()) {
-  thread_ = std::thread([this, &task, &sim, &facts, options] { run(task, sim, facts, options); });
+  thread_ = std::thread([this, &task, &sim, &facts, options] {
+    // A first plan is an extra: an error here (memory, say) leaves HDA* to
+    // go on without one, and the workers meet the same error themselves if
+    // it is theirs too. An exception must not leave this thread.
+    try {
+      run(task, sim, facts, options);
+    } catch (...) {  // plan_ is set, if at all, with the incumbent (run())
+    }
+  });
 }
 
 void HdaFirstPlan::finish() {
@@ -62,14 +70,15 @@ void HdaFirstPlan::run(const core::Task& task, const core::Simulator& sim, const
   if (!found) return;
   counts_ = found->stats;
   {
+    // The plan and the incumbent together: the workers cut by its cost.
     std::lock_guard<std::mutex> hold(shared_.goal_lock);
     if (found->cost >= shared_.incumbent.load()) return;  // a worker's goal is cheaper
-    shared_.incumbent.store(found->cost);
+    found_at_ = since(start_);
+    plan_ = std::move(found);
+    shared_.incumbent.store(plan_->cost);
     shared_.goal_thread = -1;  // the plan to the incumbent is this one, not a worker's
     shared_.goal_id = -1;
   }
-  found_at_ = since(start_);
-  plan_ = std::move(found);
   if (progress) {
     std::ostringstream line;
     line.precision(8);
