@@ -11,7 +11,9 @@
 #include <cstring>
 #include <string>
 #include <unordered_map>
+#include <vector>
 
+#include "core/sim/replay.h"
 #include "core/sim/simulator.h"
 #include "planner/heuristics/heuristic.h"
 #include "planner/search/search.h"
@@ -32,6 +34,21 @@ inline double path_metric(const core::Task& task, core::Simulator& sim, const co
   if (!task.metric) return s.time;
   double m = sim.metric_value(s);
   return task.metric->minimize ? m : -m;
+}
+
+// The plan replayed from the initial state (core/sim/replay.h, as the
+// planner checks its own plans): its metric increase, or NaN when it
+// fails or does not reach the goal.
+inline double replayed_cost(const core::Task& task, const SearchResult& r) {
+  std::vector<core::ResolvedStep> steps;
+  for (const PlanStep& p : r.plan) steps.push_back({p.time, p.snap});
+  core::Simulator sim(task);
+  core::State s0 = sim.initial_state();
+  if (!sim.start(s0).ok()) return std::numeric_limits<double>::quiet_NaN();
+  const double m0 = path_metric(task, sim, s0);
+  const core::ReplayResult rr = core::replay(task, steps, core::SimOptions{}, 0.0, nullptr, r.end_time);
+  if (!rr.valid()) return std::numeric_limits<double>::quiet_NaN();
+  return path_metric(task, sim, rr.final_state) - m0;
 }
 
 // Cheapest metric increase from `s` to a goal by exhaustive enumeration of

@@ -5,7 +5,6 @@
 // for every state is exhaustive and finds the optimum.
 #include <gtest/gtest.h>
 
-#include "core/sim/replay.h"
 #include "planner/search/bounded/beam.h"
 #include "tests/planner/planner_test_util.h"
 #include "tests/planner/small_tasks.h"
@@ -32,21 +31,6 @@ Beamed beam(const core::Task& task, const std::string& heuristic, double horizon
   b.result = engine.run();
   b.layers = engine.depth();
   return b;
-}
-
-// The plan replayed from the initial state (core/sim/replay.h, as the
-// planner checks its own plans): its metric increase, or NaN when it
-// fails or does not reach the goal.
-double replayed_cost(const core::Task& task, const SearchResult& r) {
-  std::vector<core::ResolvedStep> steps;
-  for (const PlanStep& p : r.plan) steps.push_back({p.time, p.snap});
-  core::Simulator sim(task);
-  core::State s0 = sim.initial_state();
-  if (!sim.start(s0).ok()) return std::numeric_limits<double>::quiet_NaN();
-  const double m0 = path_metric(task, sim, s0);
-  const core::ReplayResult rr = core::replay(task, steps, core::SimOptions{}, 0.0, nullptr, r.end_time);
-  if (!rr.valid()) return std::numeric_limits<double>::quiet_NaN();
-  return path_metric(task, sim, rr.final_state) - m0;
 }
 
 class Beam : public ::testing::TestWithParam<Case> {};

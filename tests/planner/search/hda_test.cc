@@ -30,22 +30,6 @@ SearchResult hda(const core::Task& task, const std::string& heuristic, double ho
   return search(task, sim, facts, *h, so);
 }
 
-// The plan's steps replayed by the simulator the search used: its metric
-// increase must be the reported cost.
-double replayed_cost(const core::Task& task, const SearchResult& r) {
-  core::Simulator sim(task);
-  core::State s = sim.initial_state();
-  EXPECT_TRUE(sim.start(s).ok());
-  const double before = path_metric(task, sim, s);
-  for (const PlanStep& step : r.plan) {
-    EXPECT_TRUE(sim.advance(s, step.time).ok());
-    const core::Snap snaps[] = {step.snap};
-    EXPECT_TRUE(sim.apply_happening(s, snaps).ok());
-  }
-  EXPECT_TRUE(sim.advance(s, r.end_time).ok());
-  return path_metric(task, sim, s) - before;
-}
-
 class Hda : public ::testing::TestWithParam<Case> {};
 
 TEST_P(Hda, FindsTheSerialOptimumOnSeveralThreads) {
